@@ -79,6 +79,10 @@ MAX_STEPS = 10_000_000
 MIN_STEP_DEG = 1e-3
 #: Largest force exponent n of the contact law. [-]
 MAX_FORCE_EXPONENT = 3.0
+#: Largest wheel offset at release: a locking play is hundredths of a degree. [deg]
+MAX_RELEASE_ANGLE_DEG = 1.0
+#: Largest wheel speed at release. [rad/s]
+MAX_RELEASE_SPEED_RAD_S = 10.0
 #: The stiffness test: under this force the pin must sink at least MIN_REFERENCE_DEPTH_M
 #: (a steel line contact 20 mm long sinks ~0.5 um under 1 kN). [N], [m]
 STIFFNESS_REFERENCE_FORCE_N = 1e3
@@ -162,6 +166,15 @@ class DynamicsParameters:
         Viscous resisting torque per wheel speed (>= 0). [N m s/rad]
     resisting_speed_rad_s : float
         Speed over which the constant resisting torque builds up (> 0). [rad/s]
+    brake_torque_N_m : float
+        Anti-backlash brake: a constant torque opposing the wheel's rotation (>= 0), added to
+        ``resisting_torque_N_m`` (same smoothing), that keeps the pin on its driving flank
+        through the reversal (:mod:`genevakit.dynamics.anti_backlash`). [N m]
+    release_angle_deg : float
+        Wheel angle at release (pin entry) relative to the hold angle, positive ahead in the
+        indexing direction: where the locking play left the wheel (|value| <= 1 deg). [deg]
+    release_speed_rad_s : float
+        Wheel speed at release (default 0: at rest in the lock). [rad/s]
     tolerance : float
         Dimensionless local error tolerance of the adaptive solver, relative to the clearance
         (wheel angle) and the peak nominal wheel speed. Against a converged run the Table 2
@@ -201,6 +214,9 @@ class DynamicsParameters:
     resisting_torque_N_m: float = 0.0
     viscous_torque_N_m_s: float = 0.0
     resisting_speed_rad_s: float = 1e-3
+    brake_torque_N_m: float = 0.0
+    release_angle_deg: float = 0.0
+    release_speed_rad_s: float = 0.0
     tolerance: float = 1e-6
     max_steps: int = 200_000
     max_step_deg: float = 0.5
@@ -255,6 +271,19 @@ class DynamicsParameters:
         _number("resisting_torque_N_m", self.resisting_torque_N_m, nonneg=True)
         _number("viscous_torque_N_m_s", self.viscous_torque_N_m_s, nonneg=True)
         _number("resisting_speed_rad_s", self.resisting_speed_rad_s, positive=True)
+        _number("brake_torque_N_m", self.brake_torque_N_m, nonneg=True)
+        rel = _number("release_angle_deg", self.release_angle_deg)
+        if abs(rel) > MAX_RELEASE_ANGLE_DEG:
+            raise ParameterError("release_angle_deg", self.release_angle_deg,
+                                 f"an angle in [-{MAX_RELEASE_ANGLE_DEG:g}, "
+                                 f"{MAX_RELEASE_ANGLE_DEG:g}] deg (a locking play; a larger "
+                                 f"offset is a wrongly assembled wheel)")
+        speed = _number("release_speed_rad_s", self.release_speed_rad_s)
+        if abs(speed) > MAX_RELEASE_SPEED_RAD_S:
+            raise ParameterError("release_speed_rad_s", self.release_speed_rad_s,
+                                 f"a speed in [-{MAX_RELEASE_SPEED_RAD_S:g}, "
+                                 f"{MAX_RELEASE_SPEED_RAD_S:g}] rad/s (a wheel rattling in "
+                                 f"its lock)")
         tol = _number("tolerance", self.tolerance, positive=True)
         if not 1e-13 <= tol <= 1e-1:
             raise ParameterError("tolerance", self.tolerance, "a number in [1e-13, 0.1]")
@@ -316,6 +345,17 @@ class DynamicsParameters:
         return (thickness_mm if self.wheel_thickness_mm is None else self.wheel_thickness_mm,
                 density_kg_m3 if self.wheel_density_kg_m3 is None else self.wheel_density_kg_m3)
 
+    @property
+    def total_resisting_torque_N_m(self) -> float:
+        """The constant torque opposing the wheel: resisting (load) + anti-backlash brake.
+        [N m]"""
+        return self.resisting_torque_N_m + self.brake_torque_N_m
+
+    @property
+    def release_angle_rad(self) -> float:
+        """:attr:`release_angle_deg` in radians. [rad]"""
+        return math.radians(self.release_angle_deg)
+
     def static_penetration_m(self, force_N: float) -> float:
         """Penetration under a constant normal force F: (F / K)^(1/n). [m]"""
         return float((max(force_N, 0.0) / self.stiffness_N_per_m_n) ** (1.0 / self.force_exponent))
@@ -368,7 +408,7 @@ def nominal_contact_force(design: GenevaDesign, program: Any, params: DynamicsPa
     st = program.at_crank_angle(alpha) if state is None else state
     alpha = st.alpha
     torque = total_inertia_kg_m2 * st.eps2 + params.viscous_torque_N_m_s * st.omega2 \
-        + params.resisting_torque_N_m * np.sign(st.omega2)
+        + params.total_resisting_torque_N_m * np.sign(st.omega2)
     geo = pin_path(program, alpha) if geometry is None else geometry
     # contour.PathGeometry's tangent is undefined (NaN, with a numpy warning) where the
     # path's first two derivatives vanish together; such isolated points are skipped

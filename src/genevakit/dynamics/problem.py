@@ -56,7 +56,7 @@ class Problem:
         p[m.P_VS], p[m.P_VD] = params.stiction_velocity_m_s, params.friction_velocity_m_s
         p[m.P_FRICTION] = 1.0 if (params.friction and not params.roller_pin) else 0.0
         p[m.P_PINSPIN] = -d.omega1  # the crank (and a fixed pin) turns clockwise
-        p[m.P_TRES], p[m.P_CVISC] = params.resisting_torque_N_m, params.viscous_torque_N_m_s
+        p[m.P_TRES], p[m.P_CVISC] = params.total_resisting_torque_N_m, params.viscous_torque_N_m_s
         p[m.P_WRES] = params.resisting_speed_rad_s
         p[m.P_CURVED] = 1.0 if curved else 0.0
         p[m.P_RHOP], p[m.P_RHOE] = rho_p, rho_e
@@ -77,6 +77,9 @@ class Problem:
         self.h_max = math.radians(params.max_step_deg) / d.omega1
         self.h_min = 1e-13 * self.t_end
         self.beta_hold = float(program.derivatives(np.array([-d.alpha0]))[0, 0])
+        #: the wheel's state at release: the hold angle plus the locking play's offset
+        self.beta_release = self.beta_hold + params.release_angle_rad
+        self.omega_release = float(params.release_speed_rad_s)
 
 
 def _check_entry_path(program: MotionProgram, geometry: Any) -> None:

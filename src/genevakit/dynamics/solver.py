@@ -388,7 +388,12 @@ def simulate(design: GenevaDesign, kind: str | MotionProgram = "combined",
             f"into its flank at release")
     wall0 = time.perf_counter()
     y = np.zeros(m.N_STATE)
-    y[m.Y_BETA] = prob.beta_hold
+    y[m.Y_BETA] = prob.beta_release
+    y[m.Y_OMEGA] = prob.omega_release
+    if params.release_angle_deg or params.release_speed_rad_s:
+        notes.append(
+            f"released {params.release_angle_deg:+.4g} deg from the hold angle at "
+            f"{params.release_speed_rad_s:+.4g} rad/s (locking play)")
     s = np.zeros(N_SOLVER_STATE)
     s[S_H] = prob.h_max * 1e-3
     cap = 4096
