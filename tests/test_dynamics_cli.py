@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from genevakit.cli import main
+from genevakit.dynamics.problem import EXIT_OVERRUN_DEG
 
 EXAMPLES = os.path.join(os.path.dirname(__file__), os.pardir, "examples")
 PAPER = os.path.join(EXAMPLES, "paper_packinghouse.toml")
@@ -34,7 +35,8 @@ def test_simulate_writes_csv_json_plots(tmp_path, capsys):
     assert data.shape[0] > 100
     col = {n: data[:, i] for i, n in enumerate(header)}
     assert col["crank_angle_deg"][0] == pytest.approx(-72.0)
-    assert col["crank_angle_deg"][-1] == pytest.approx(72.0)
+    # the run goes on past the mouth while the pin rolls over the mouth corner
+    assert 72.0 < col["crank_angle_deg"][-1] <= 72.0 + EXIT_OVERRUN_DEG
     assert np.all(np.diff(col["time_s"]) > 0)
     assert set(np.unique(col["flank"])) <= {-1.0, 0.0, 1.0}
     metrics = json.loads((tmp_path / "paper_standard_classic_metrics.json").read_text())

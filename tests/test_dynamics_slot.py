@@ -51,10 +51,45 @@ def test_straight_slot_is_y_offset():
         assert neg == pytest.approx(-3e-5 - 0.5 * STANDARD.e, abs=1e-15)
 
 
-def test_outside_the_mouth_has_no_flank():
+def test_outside_the_mouth_has_no_flank_without_the_corner():
     x = STANDARD.entry_radius_mm * 1e-3 + 1e-3
-    assert penetration(x, 0.0, CLASSIC) == (-math.inf, -math.inf)
-    assert penetration(x, 0.0, COMBINED)[0] == -math.inf
+    assert penetration(x, 0.0, CLASSIC, corner=False) == (-math.inf, -math.inf)
+    assert penetration(x, 0.0, COMBINED, corner=False)[0] == -math.inf
+
+
+@pytest.mark.parametrize("program", [CLASSIC, COMBINED], ids=["classic", "combined"])
+@given(dist=st.floats(0.0, 3e-3), angle=st.floats(-1.5, 1.5))
+def test_beyond_the_mouth_the_corner_is_touched(program, dist, angle):
+    # a pin centre beyond the mouth normal: the penetration is r - |M - P| with M the flank's
+    # end point at alpha = -alpha0 (the mouth corner), taken from the numpy contour
+    from genevakit.contour import flank_points
+
+    d = program.design
+    corner = flank_points(program, np.array([-d.alpha0]))[:, 0]
+    geo = pin_path(program, [-d.alpha0])
+    tangent = -geo.tangent[:, 0]  # outwards, beyond the mouth
+    normal = geo.normal[:, 0]
+    # points on a half circle around the corner on the outside of the mouth normal
+    u = math.cos(angle) * tangent - math.sin(angle) * normal
+    radius = d.r + dist - 1e-3
+    point = corner + radius * u
+    pos, _ = penetration(point[0], point[1], program)
+    assert pos == pytest.approx(d.r - radius, abs=1e-12)
+
+
+def test_the_corner_continues_the_flank_across_the_mouth_normal():
+    # on the mouth normal the flank's and the corner's penetration agree
+    for program in (CLASSIC, COMBINED):
+        d = program.design
+        geo = pin_path(program, [-d.alpha0])
+        tangent = -geo.tangent[:, 0]
+        base = geo.xy[0][:, 0] + (0.5 * d.e - 2e-5) * geo.normal[:, 0]
+        inside = base - 1e-9 * tangent
+        outside = base + 1e-9 * tangent
+        a = penetration(inside[0], inside[1], program)[0]
+        b = penetration(outside[0], outside[1], program)[0]
+        assert a == pytest.approx(-2e-5, abs=1e-12)
+        assert b == pytest.approx(a, abs=1e-12)
 
 
 def test_far_flank_standoff_of_the_paper_example():

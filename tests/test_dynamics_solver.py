@@ -22,6 +22,7 @@ from hypothesis import strategies as st
 from genevakit.design import GenevaDesign
 from genevakit.dynamics import DynamicsParameters
 from genevakit.dynamics.parameters import ADAMS_STIFFNESS_N_PER_M_N
+from genevakit.dynamics.problem import EXIT_OVERRUN_DEG
 from genevakit.errors import ConvergenceError, ParameterError, SynthesisError
 from genevakit.program import make_program
 from genevakit.synthesis import PAPER_COEFFICIENTS, from_coefficients
@@ -114,13 +115,13 @@ def test_friction_opposes_slip_and_torque_is_force_times_lever(runs):
         assert np.all(res.friction_force[on] * res.slip[on] <= 0.0)
         assert np.any(res.friction_force[on] != 0.0)
     res = runs["classic"]  # straight slot: n = (0, flank), t = (-flank, 0)
-    on = res.flank != 0
+    on = (res.flank != 0) & (res.alpha <= STANDARD.alpha0)  # on the flank, not its corner
     qx, qy = res.contact_point[:, on]
     lever = res.flank[on] * (qx * res.normal_force[on] - qy * res.friction_force[on])
     assert res.torque[on] == pytest.approx(lever, rel=1e-12, abs=1e-12)
     # and the normal force's lever arm is the contact point's distance along the slot
     no_fric = simulate(STANDARD, "classic", DynamicsParameters(friction=False))
-    on = no_fric.flank != 0
+    on = (no_fric.flank != 0) & (no_fric.alpha <= STANDARD.alpha0)
     assert no_fric.torque[on] == pytest.approx(
         no_fric.flank[on] * no_fric.normal_force[on] * no_fric.contact_point[0, on], rel=1e-12)
 
@@ -160,7 +161,9 @@ def test_result_columns(runs):
                  "friction_force_N", "slip_speed_m_s"):
         assert len(cols[name]) == len(res.t)
     assert cols["crank_angle_deg"][0] == pytest.approx(-72.0)
-    assert cols["crank_angle_deg"][-1] == pytest.approx(72.0)
+    assert 72.0 < cols["crank_angle_deg"][-1] <= 72.0 + EXIT_OVERRUN_DEG  # the corner roll-off
+    off = simulate(STANDARD, "classic", DynamicsParameters(mouth_corner=False))
+    assert off.to_columns()["crank_angle_deg"][-1] == pytest.approx(72.0)
     assert set(np.unique(cols["flank"])) <= {-1, 0, 1}
     assert res.to_dict()["setup"]["wheel_inertia_kg_m2"] == pytest.approx(res.inertia)
 
@@ -233,6 +236,10 @@ def test_jerk_is_the_derivative_of_eps2(kind):
     quotient = np.diff(res.eps2) / np.diff(res.t)
     mean = 0.5 * (res.jerk[1:] + res.jerk[:-1])
     smooth = res.flank[1:] == res.flank[:-1]  # no contact change inside the step
+    # nor the mouth, where the flank ends in its corner: the jerk (through the damping's
+    # d delta''/dt) steps there, as the contact's curvature does
+    mouth = np.abs(res.alpha - STANDARD.alpha0) < 1e-9
+    smooth &= ~(mouth[1:] | mouth[:-1])
     peak = np.abs(res.jerk).max()
     assert np.abs(quotient - mean)[smooth].max() < 0.01 * peak
 

@@ -30,8 +30,9 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .entry_gap import designed_gap
 from .errors import ParameterError
-from .pin_path import lateral_minimum, path_points
+from .pin_path import flank_path_points, lateral_minimum, path_points
 from .program import MotionProgram
 from .units import MM_PER_M
 
@@ -145,6 +146,29 @@ def pin_path(program: MotionProgram, alpha: ArrayLike) -> PathGeometry:
     return PathGeometry(al, rho, psi, xy)
 
 
+def flank_path(program: MotionProgram, alpha: ArrayLike) -> PathGeometry:
+    """The +y flank's generating path at crank angles alpha <= 0: the flank is its offset by
+    r + e/2 (:meth:`PathGeometry.offset`).
+
+    The pin path itself (:func:`pin_path`) on an uncompensated slot; on a clearance-compensated
+    one (:mod:`genevakit.entry_gap`) the pin path shifted along its normal by h = g - e/2 on
+    the curved section.
+    """
+    if not program.compensated:
+        return pin_path(program, alpha)
+    d = program.design
+    al = np.ascontiguousarray(np.atleast_1d(np.asarray(alpha, dtype=float)).reshape(-1))
+    xy = flank_path_points(al, d.a, d.b, d.alpha_p, program.curved, program.path_table,
+                           program.shift_table)
+    return PathGeometry(al, np.hypot(xy[0, 0], xy[0, 1]), np.arctan2(xy[0, 1], xy[0, 0]), xy)
+
+
+def flank_points(program: MotionProgram, alpha: ArrayLike) -> NDArray[np.float64]:
+    """Points of the +y (driving) flank at crank angles alpha <= 0, shape (2, n). [m]"""
+    d = program.design
+    return flank_path(program, alpha).offset(d.r + 0.5 * d.e)
+
+
 def offset_polar(rho: ArrayLike, theta: ArrayLike, gamma: ArrayLike,
                  r: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     r"""The paper's eq. (16): polar coordinates of the practical contour.
@@ -180,6 +204,10 @@ class SlotContours:
     offset: float  #: r + e/2 [m]
     junction_index: int  #: index of alpha = -alpha_p in the arrays
     geometry: PathGeometry  #: entry-path geometry at ``alpha``
+    #: designed gap between the pin on its path and the +y flank at ``alpha`` (e/2 unless the
+    #: entry is clearance-compensated, :mod:`genevakit.entry_gap`) [m]
+    gap: NDArray[np.float64] | None = None
+    compensated: bool = False
 
     def __repr__(self) -> str:
         return (f"SlotContours({self.alpha.size} points mouth to bottom, offset "
@@ -194,13 +222,16 @@ class SlotContours:
     def to_columns_mm(self) -> dict[str, NDArray[np.float64]]:
         """CSV columns in mm and degrees."""
         m = MM_PER_M
-        return {
+        out = {
             "crank_angle_deg": np.degrees(self.alpha),
             "entry_path_x_mm": self.entry_path[0] * m, "entry_path_y_mm": self.entry_path[1] * m,
             "exit_path_x_mm": self.exit_path[0] * m, "exit_path_y_mm": self.exit_path[1] * m,
             "flank_pos_x_mm": self.flank_pos[0] * m, "flank_pos_y_mm": self.flank_pos[1] * m,
             "flank_neg_x_mm": self.flank_neg[0] * m, "flank_neg_y_mm": self.flank_neg[1] * m,
         }
+        if self.compensated and self.gap is not None:
+            out["designed_gap_mm"] = self.gap * m
+        return out
 
     def to_dict(self) -> dict[str, Any]:
         return {k: v.tolist() for k, v in self.to_columns_mm().items()}
@@ -224,10 +255,10 @@ def slot_contours(program: MotionProgram, n: int = 721) -> SlotContours:
                          np.linspace(-ap, 0.0, n_straight)[1:]])
     geo = pin_path(program, al)
     off = d.r + 0.5 * d.e
-    flank = geo.offset(off)
+    flank = flank_path(program, al).offset(off) if program.compensated else geo.offset(off)
     mirror = np.array([[1.0], [-1.0]])
     return SlotContours(al, geo.xy[0], geo.xy[0] * mirror, flank, flank * mirror, off,
-                        n_curved - 1, geo)
+                        n_curved - 1, geo, designed_gap(d, al), program.compensated)
 
 
 #: Round-off allowance of the entry-path side test, relative to the centre distance. [-]

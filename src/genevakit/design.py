@@ -23,7 +23,7 @@ from .units import M_PER_MM, RAD_S_PER_RPM
 from .validation import number
 
 #: Inputs with a default derived from the others.
-OPTIONAL_FIELDS = ("crank_radius_mm", "alpha0_deg", "beta0_deg")
+OPTIONAL_FIELDS = ("crank_radius_mm", "alpha0_deg", "beta0_deg", "entry_gap_mm")
 
 # Plausibility limits (README, "What genevakit refuses, and why"). Outside them the numbers
 # stop meaning a machine: round-off swamps the checks' tolerances, or the dynamics and the
@@ -71,6 +71,11 @@ class GenevaDesign:
     alpha0_deg, beta0_deg : float, optional
         Half engagement angle of the crank (default 90 - 180/z) and half index angle of the
         wheel (default 180/z). [deg]
+    entry_gap_mm : float, optional
+        Clearance-compensated entry of the combined slot (:mod:`genevakit.entry_gap`): the
+        gap between the pin and its driving flank at the mouth, 0 <= gap <= e/2, blended
+        (C4) back to e/2 by the junction. Default e/2: the flank is the plain offset of the
+        pin path. The classic slot has no curved section and is not compensated. [mm]
     """
 
     slots: int
@@ -83,6 +88,7 @@ class GenevaDesign:
     crank_radius_mm: float = cast(float, None)
     alpha0_deg: float = cast(float, None)
     beta0_deg: float = cast(float, None)
+    entry_gap_mm: float = cast(float, None)
     notes: tuple[str, ...] = field(default=(), compare=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -141,6 +147,13 @@ class GenevaDesign:
         if not 0.0 <= ap < a0:
             raise DesignError(
                 "junction_angle_deg", self.junction_angle_deg, f"an angle in [0, {a0:g}) deg")
+        g0 = 0.5 * e if self.entry_gap_mm is None else _real("entry_gap_mm", self.entry_gap_mm,
+                                                              nonneg=True)
+        if g0 > 0.5 * e * (1.0 + 1e-12):
+            raise DesignError("entry_gap_mm", self.entry_gap_mm,
+                              f"a gap in [0, e/2 = {0.5 * e:g}] mm (the gap between pin and "
+                              f"driving flank at the mouth; e/2 is the uncompensated slot)")
+        g0 = min(g0, 0.5 * e)
         # The slot must not reach the wheel centre and neighbouring slots must not merge at the
         # slot bottom (pin centre closest to O2 at a - b, slot half-width r + e/2).
         bottom = a - b
@@ -154,7 +167,7 @@ class GenevaDesign:
         for name, val in (("crank_radius_mm", b), ("alpha0_deg", a0), ("beta0_deg", b0),
                           ("center_distance_mm", a), ("pin_radius_mm", r),
                           ("clearance_mm", e), ("junction_angle_deg", ap),
-                          ("crank_speed_rpm", n1)):
+                          ("crank_speed_rpm", n1), ("entry_gap_mm", g0)):
             object.__setattr__(self, name, val)
         object.__setattr__(self, "notes", tuple(self._consistency_notes()))
 
@@ -178,6 +191,16 @@ class GenevaDesign:
     def e(self) -> float:
         """Clearance e. [m]"""
         return self.clearance_mm * M_PER_MM
+
+    @property
+    def entry_gap(self) -> float:
+        """Gap between pin and driving flank at the mouth of the combined slot. [m]"""
+        return self.entry_gap_mm * M_PER_MM
+
+    @property
+    def compensated(self) -> bool:
+        """True when the combined slot's entry is clearance-compensated (entry gap < e/2)."""
+        return self.entry_gap_mm < 0.5 * self.clearance_mm
 
     @property
     def lam(self) -> float:
@@ -265,6 +288,7 @@ class GenevaDesign:
             "crank_radius_mm": self.crank_radius_mm,
             "alpha0_deg": self.alpha0_deg,
             "beta0_deg": self.beta0_deg,
+            "entry_gap_mm": self.entry_gap_mm,
         }
 
     def to_dict(self) -> dict[str, Any]:

@@ -11,6 +11,7 @@ A design file holds the design at the top level (mm, deg, rpm) and optional sect
     crank_radius_mm = 92.0        # optional, default a sin(pi/z)
     alpha0_deg = 72.0             # optional, default 90 - 180/z
     beta0_deg = 18.0              # optional, default 180/z
+    entry_gap_mm = 0.0            # optional, default e/2: clearance-compensated entry
 
     [synthesis]                   # optional
     entry_order = 2               # derivatives of beta held zero at entry
@@ -39,7 +40,7 @@ from .validation import known_keys
 
 REQUIRED_KEYS = ("slots", "center_distance_mm", "pin_radius_mm", "clearance_mm",
                  "junction_angle_deg", "crank_speed_rpm")
-OPTIONAL_KEYS = ("crank_radius_mm", "alpha0_deg", "beta0_deg")
+OPTIONAL_KEYS = ("crank_radius_mm", "alpha0_deg", "beta0_deg", "entry_gap_mm")
 DESIGN_KEYS = REQUIRED_KEYS + OPTIONAL_KEYS
 SECTIONS = ("synthesis", "dynamics", "cad", "materials", "drive", "sizing")
 SYNTHESIS_KEYS = ("entry_order", "junction_order", "coefficients",

@@ -24,6 +24,12 @@ rotated by :math:`-\beta` (no inverse tangent in the hot loop). On the straight 
 (:math:`|\alpha| \le \alpha_p`) and on a classic slot :math:`\psi = 0`; on the exit section
 the path is the mirror of the entry path, :math:`\psi(\alpha) = -\psi(-\alpha)` (the motion
 is odd in alpha).
+
+**The flank's generating path** (:mod:`genevakit.entry_gap`): the driving flank is the
+parallel at distance r + e/2 of the pin path shifted along its unit normal n by
+:math:`h(\alpha) \le 0` on the curved entry section, :math:`\tilde C = C + h\,n` (h = 0, i.e.
+the pin path itself, for an uncompensated slot). :func:`shifted_point` gives it with its
+derivatives; h is a law table like beta's (one piece, from -alpha0 to -alpha_p).
 """
 
 from __future__ import annotations
@@ -138,6 +144,53 @@ def path_point(alpha: float, a: float, b: float, alpha_p: float, curved: bool,
     sb = math.sin(q0)
     return (cb * px + sb * py, -sb * px + cb * py, cb * u1x + sb * u1y, -sb * u1x + cb * u1y,
             cb * u2x + sb * u2y, -sb * u2x + cb * u2y)
+
+
+@njit(cache=True)
+def shifted_point(x: float, y: float, x1: float, y1: float, x2: float, y2: float, h: float,
+                  h1: float, h2: float) -> tuple[float, float, float, float, float, float]:
+    r"""A path point and its alpha-derivatives moved by h along the unit normal.
+
+    With the unit tangent :math:`T = C'/|C'|` and the normal :math:`n = (T_y, -T_x)` (+y on
+    the entry path), :math:`T' = (C'' - T (T\cdot C''))/|C'|`, :math:`n' = (T'_y, -T'_x)`:
+
+    .. math:: \tilde C = C + h n, \quad \tilde C' = C' + h' n + h n', \quad
+              \tilde C'' \approx C'' + h'' n + 2 h' n'
+
+    The second derivative omits :math:`h n''` (|h| <= e/2: a relative error ~1e-4 in a
+    Newton Jacobian, which only slows its last digit); point and first derivative are exact.
+    """
+    ln = math.sqrt(x1 * x1 + y1 * y1)
+    tx = x1 / ln
+    ty = y1 / ln
+    tc = tx * x2 + ty * y2
+    dtx = (x2 - tx * tc) / ln
+    dty = (y2 - ty * tc) / ln
+    return (x + h * ty, y - h * tx, x1 + h1 * ty + h * dty, y1 - h1 * tx - h * dtx,
+            x2 + h2 * ty + 2.0 * h1 * dty, y2 - h2 * tx - 2.0 * h1 * dtx)
+
+
+@njit(cache=True)
+def flank_path_points(alpha: np.ndarray, a: float, b: float, alpha_p: float, curved: bool,
+                      table: np.ndarray, shift: np.ndarray) -> np.ndarray:
+    """The flank's generating path (the pin path shifted by the law table ``shift`` on the
+    curved entry section, alpha < -alpha_p) at crank angles alpha <= 0: shape (3, 2, n) as
+    :func:`path_points`. [m, m/rad, m/rad^2]"""
+    n = alpha.shape[0]
+    out = np.empty((3, 2, n))
+    for i in range(n):
+        al = alpha[i]
+        x, y, x1, y1, x2, y2 = path_point(al, a, b, alpha_p, curved, table)
+        if curved and al < -alpha_p:
+            h, h1, h2, _, _ = law_derivative(shift, al)
+            x, y, x1, y1, x2, y2 = shifted_point(x, y, x1, y1, x2, y2, h, h1, h2)
+        out[0, 0, i] = x
+        out[0, 1, i] = y
+        out[1, 0, i] = x1
+        out[1, 1, i] = y1
+        out[2, 0, i] = x2
+        out[2, 1, i] = y2
+    return out
 
 
 @njit(cache=True)

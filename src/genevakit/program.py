@@ -20,6 +20,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import classic
 from .design import GenevaDesign
+from .entry_gap import shift_table
 from .errors import ParameterError
 from .pin_path import EMPTY_TABLE, law_table
 from .synthesis import PolynomialLaw, synthesize
@@ -101,6 +102,17 @@ class MotionProgram:
         """The curved section's law in the path kernel's form (:mod:`genevakit.pin_path`)."""
         return EMPTY_TABLE
 
+    @property
+    def compensated(self) -> bool:
+        """True when the slot's entry is clearance-compensated (:mod:`genevakit.entry_gap`)."""
+        return False
+
+    @property
+    def shift_table(self) -> NDArray[np.float64]:
+        """The flank shift h of a compensated entry as a law table (:mod:`genevakit.entry_gap`);
+        the empty table when not compensated."""
+        return EMPTY_TABLE
+
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self.kind}, z = {self.design.slots})"
 
@@ -173,6 +185,14 @@ class CombinedProgram(MotionProgram):
         if self._table is None:
             self._table = law_table(*self.law.pieces())
         return self._table
+
+    @property
+    def compensated(self) -> bool:
+        return self.curved and self.design.compensated
+
+    @property
+    def shift_table(self) -> NDArray[np.float64]:
+        return shift_table(self.design) if self.compensated else EMPTY_TABLE
 
     def _engaged(self, alpha: NDArray[np.float64]) -> NDArray[np.float64]:
         ap = self.design.alpha_p

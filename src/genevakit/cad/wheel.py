@@ -31,7 +31,7 @@ import shapely
 from numpy.typing import NDArray
 from shapely.geometry import LineString
 
-from ..contour import pin_path
+from ..contour import flank_points, pin_path
 from ..design import GenevaDesign
 from ..errors import ParameterError
 from ..program import MotionProgram
@@ -104,13 +104,13 @@ class WheelGeometry:
         }
 
 
-def _flank_fn(program: MotionProgram, offset_m: float) -> CurveFn:
+def _flank_fn(program: MotionProgram) -> CurveFn:
+    """The +y flank (the pin path's offset by r + e/2, or a compensated entry's) in mm."""
     def fn(alpha: NDArray[np.float64]) -> NDArray[np.float64]:
         # contour.PathGeometry.tangent divides by |x''| for its flat-point limit even where it
         # is not used (and |x''| = 0 at alpha = 0 on a straight slot): silence that warning
         with np.errstate(invalid="ignore", divide="ignore"):
-            return np.asarray(pin_path(program, alpha).offset(offset_m).T * MM_PER_M,
-                              dtype=float)
+            return np.asarray(flank_points(program, alpha).T * MM_PER_M, dtype=float)
     return fn
 
 
@@ -172,7 +172,7 @@ def _flank_half(design: GenevaDesign, program: MotionProgram, prm: ResolvedParam
         items.append(Arc((depth + rb, w - rb), rb, math.pi, -0.5 * math.pi))
     else:
         items.append(Arc((depth + w, 0.0), w, math.pi, -0.5 * math.pi))
-    fn = _flank_fn(program, design.r + 0.5 * design.e)
+    fn = _flank_fn(program)
     # the flank from the junction (alpha = -alpha_p) out to the mouth (alpha = -alpha0)
     t, p, err = sample_curve(lambda s: fn(-s), ap, a0, tol)
     straight = bool(np.all(np.abs(p[:, 1] - w) <= 1e-9 * a))
@@ -207,7 +207,7 @@ def _to_rim(half: list[Primitive], rim: float, program: MotionProgram, design: G
         return [*half, Line((float(end[0]), float(end[1])),
                             (float(corner[0]), float(corner[1])))]
     # trim: find alpha where the flank crosses the rim, sample anew up to there
-    fn = _flank_fn(program, design.r + 0.5 * design.e)
+    fn = _flank_fn(program)
     lo, hi = design.alpha_p, design.alpha0
     if float(np.hypot(*fn(np.array([-lo]))[0])) >= rim:
         raise ParameterError("outer_radius_mm", rim,

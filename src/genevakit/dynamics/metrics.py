@@ -41,9 +41,11 @@ and its neighbours and sample edges):
 - ``eps_a``: entry, in the entry window (from the first contact);
 - ``eps_c``: reversal, in the reversal window (from the flank switch);
 - ``eps_b``: exit, in the exit window (up to the last contact);
-- ``exit_jump``: eps2 at the last instant of contact, the acceleration step the wheel
-  suffers when the pin leaves (the classic slot's flexible impact at exit; ~0 for a combined
-  contour);
+- ``exit_jump``: eps2 as the pin passes the mouth (alpha = +alpha0; at the last instant of
+  contact if that comes first), the acceleration the wheel loses when the pin leaves (the
+  classic slot's flexible impact at exit; ~0 for a combined contour). With the mouth corner
+  modelled (``mouth_corner``) it is lost over ``exit_rolloff_deg``, the crank rotation past
+  the mouth during which the pin rolls over the corner; without, in one instant;
 - ``eps_d``: peak (largest positive) acceleration of the smooth part, outside the three
   windows (the driving and braking phases once the impact vibration has settled);
 - ``peak_jerk``: largest |d eps2/dt|, the jerk of the equation of motion along the solution
@@ -53,9 +55,10 @@ and its neighbours and sample edges):
   crank angle, flank and impact speed (the penetration rate where the penetration rises
   through zero);
 - ``energy_dissipated``: damping + friction + resisting work over the motion;
-- ``residual_speed``: wheel speed when the pin leaves (the program's is 0; the locking disc
+- ``residual_speed``: wheel speed when the pin lets go (the program's is 0; the locking disc
   must absorb the rest);
-- ``max_tracking_error``: largest |beta - beta_program|.
+- ``max_tracking_error``: largest |beta - beta_program| while the pin is in the slot (up to
+  the mouth; past it the locking disc takes over).
 """
 
 from __future__ import annotations
@@ -104,7 +107,7 @@ class DynamicsMetrics:
     eps_b_deg_s2: float
     eps_c_deg_s2: float
     eps_d_deg_s2: float
-    exit_jump_deg_s2: float  #: eps2 at the last instant of contact: the step when the pin leaves
+    exit_jump_deg_s2: float  #: eps2 as the pin passes the mouth: what the wheel loses on exit
     nominal_peak_accel_deg_s2: float  #: max |eps2| of the motion program
     peak_jerk_deg_s3: float
     peak_contact_force_N: float
@@ -117,6 +120,8 @@ class DynamicsMetrics:
     energy_residual_J: float  #: energy-balance residual (integration error)
     residual_speed_rad_s: float
     max_tracking_error_deg: float
+    #: crank rotation past the mouth while the pin rolls over the mouth corner [deg]
+    exit_rolloff_deg: float = 0.0
     impacts: tuple[Impact, ...] = ()
 
     def __repr__(self) -> str:
@@ -400,7 +405,10 @@ def compute_metrics(res: DynamicsResult, window_deg: float = DEFAULT_WINDOW_DEG,
     onsets = [t0 for t0, _ in starts]
     # an impact window lasts until its vibration has settled
     thr = settle_fraction * float(np.abs(res.eps2_nominal).max())
-    start_b = _node_before(tg, dev, t_last - w, w, ext, thr)
+    # the exit window ends where the pin passes the mouth (or lets go before): the corner
+    # roll-off past the mouth does not move it
+    t_mouth = res.design.engagement_time_s
+    start_b = _node_before(tg, dev, min(t_last, t_mouth) - w, w, ext, thr)
     # the entry phase ends where the driving contact lets go before the reversal (the gap
     # crossing that follows belongs to the reversal)
     stop_a = start_b
@@ -427,6 +435,13 @@ def compute_metrics(res: DynamicsResult, window_deg: float = DEFAULT_WINDOW_DEG,
             else nan
 
     speeds = [imp.impact_speed_m_s for imp in impacts]
+    # the pin passes the mouth at a step (the solver ends a chunk there); it lets go at the
+    # end of the last contact
+    k_mouth = min(int(np.searchsorted(t, res.design.engagement_time_s * (1.0 - 1e-12))), n - 1)
+    k_exit = segs[-1][1] if segs else n - 1
+    if segs and k_mouth <= k_exit and res.flank[k_mouth] != 0:
+        k_exit = k_mouth
+    k_free = min(int(np.searchsorted(t, t_last)), n - 1) if segs else n - 1
     return DynamicsMetrics(
         window_deg=float(window_deg),
         settle_fraction=float(settle_fraction),
@@ -439,7 +454,7 @@ def compute_metrics(res: DynamicsResult, window_deg: float = DEFAULT_WINDOW_DEG,
         eps_b_deg_s2=math.degrees(ext.extreme(res.eps2, start_b, t_last, m.D_EPS)),
         eps_c_deg_s2=math.degrees(ext.extreme(res.eps2, t_switch, end_c, m.D_EPS)),
         eps_d_deg_s2=math.degrees(eps_d),
-        exit_jump_deg_s2=float(eps[segs[-1][1]]) if segs else nan,
+        exit_jump_deg_s2=float(eps[k_exit]) if segs else nan,
         nominal_peak_accel_deg_s2=float(np.degrees(np.abs(res.eps2_nominal).max())),
         peak_jerk_deg_s3=_refine(t, jerk, int(np.argmax(jerk))),
         peak_contact_force_N=max((imp.peak_force_N for imp in impacts), default=0.0),
@@ -452,7 +467,9 @@ def compute_metrics(res: DynamicsResult, window_deg: float = DEFAULT_WINDOW_DEG,
         impact_count=len(impacts),
         energy_dissipated_J=float(res.dissipated_energy[-1]),
         energy_residual_J=float(res.energy_residual[-1]),
-        residual_speed_rad_s=float(res.omega2[-1]),
-        max_tracking_error_deg=float(np.degrees(np.abs(res.tracking_error).max())),
+        residual_speed_rad_s=float(res.omega2[k_free]),
+        max_tracking_error_deg=float(np.degrees(np.abs(
+            res.tracking_error[t <= t_mouth * (1.0 + 1e-12)]).max())),
+        exit_rolloff_deg=max(deg(t_last) - math.degrees(a0), 0.0) if segs else 0.0,
         impacts=impacts,
     )

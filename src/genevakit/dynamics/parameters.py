@@ -175,6 +175,10 @@ class DynamicsParameters:
         indexing direction: where the locking play left the wheel (|value| <= 1 deg). [deg]
     release_speed_rad_s : float
         Wheel speed at release (default 0: at rest in the lock). [rad/s]
+    mouth_corner : bool
+        Model the contact of the pin with the flank's corner at the slot mouth (default): the
+        pin rolls over it as it leaves; off, the flank simply ends and the exit force drops
+        to zero in one instant (the model before issue 10).
     tolerance : float
         Dimensionless local error tolerance of the adaptive solver, relative to the clearance
         (wheel angle) and the peak nominal wheel speed. Against a converged run the Table 2
@@ -217,6 +221,7 @@ class DynamicsParameters:
     brake_torque_N_m: float = 0.0
     release_angle_deg: float = 0.0
     release_speed_rad_s: float = 0.0
+    mouth_corner: bool = True
     tolerance: float = 1e-6
     max_steps: int = 200_000
     max_step_deg: float = 0.5
@@ -249,7 +254,7 @@ class DynamicsParameters:
         if not 0.0 < cr <= 1.0:
             raise ParameterError("restitution", self.restitution, "a number in (0, 1]")
         _number("min_impact_speed_m_s", self.min_impact_speed_m_s, positive=True)
-        for flag in ("friction", "roller_pin"):
+        for flag in ("friction", "roller_pin", "mouth_corner"):
             if not isinstance(getattr(self, flag), bool):
                 raise ParameterError(flag, getattr(self, flag), "true or false")
         mus = _number("mu_static", self.mu_static, nonneg=True)

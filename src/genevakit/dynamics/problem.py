@@ -19,9 +19,13 @@ from ..program import MotionProgram
 from ..units import MM_PER_M
 from . import model as m
 from .parameters import DynamicsParameters, WheelInertia, nominal_contact_force
+from .slot import mouth_corner
 
 #: Crank-angle samples of the nominal motion and path used for the set-up.
 SETUP_SAMPLES = 361
+#: Crank rotation simulated past the pin's exit (alpha = +alpha0) when the mouth corner is
+#: modelled: the pin rolls over the corner while its penetration falls to zero. [deg]
+EXIT_OVERRUN_DEG = 2.0
 
 
 class Problem:
@@ -61,6 +65,10 @@ class Problem:
         p[m.P_CURVED] = 1.0 if curved else 0.0
         p[m.P_RHOP], p[m.P_RHOE] = rho_p, rho_e
         p[m.P_V0MIN] = params.min_impact_speed_m_s
+        p[m.P_CORNER:m.P_CORNER + 4] = mouth_corner(program, params.mouth_corner)
+        if program.compensated:
+            shift = program.shift_table
+            p[m.P_SHIFT:m.P_SHIFT + shift.shape[1]] = shift[0]
         self.p = p
         self.rho_entry = rho_e
         self.nominal = nominal_contact_force(d, program, params, self.total_inertia,
@@ -73,7 +81,12 @@ class Problem:
         self.omega_scale = max(float(np.abs(nominal.omega2).max()), 1e-6)
         self.atol = np.array([params.tolerance * length / rho_e,
                               params.tolerance * self.omega_scale])
-        self.t_end = d.engagement_time_s
+        #: the pin passes the mouth on exit (alpha = +alpha0) ...
+        self.t_mouth = d.engagement_time_s
+        #: ... and the run goes on for EXIT_OVERRUN_DEG of crank when the mouth corner is
+        #: modelled, so that the pin rolls over it (about 0.1 deg at the paper's loads)
+        self.t_end = self.t_mouth + (math.radians(EXIT_OVERRUN_DEG) / d.omega1
+                                     if params.mouth_corner else 0.0)
         self.h_max = math.radians(params.max_step_deg) / d.omega1
         self.h_min = 1e-13 * self.t_end
         self.beta_hold = float(program.derivatives(np.array([-d.alpha0]))[0, 0])
@@ -110,4 +123,6 @@ def describe(prob: Problem) -> dict[str, Any]:
         "static_penetration_mm": prob.static_depth * MM_PER_M,
         "onset_tolerance_mm": prob.onset_tol * MM_PER_M,
         "hold_angle_deg": math.degrees(prob.beta_hold),
+        "release_angle_deg": math.degrees(prob.beta_release - prob.beta_hold),
+        "exit_overrun_deg": math.degrees((prob.t_end - prob.t_mouth) * prob.design.omega1),
     }

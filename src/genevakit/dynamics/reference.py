@@ -49,6 +49,48 @@ class ReferenceModel:
         self.rho_e = float(prob.p[m.P_RHOE])
         self.p = [float(v) for v in prob.p]
         self.v0 = 0.0
+        # a compensated entry: the flank shift h = (g0 - e/2)(1 - s(t)) with the C4
+        # smoothstep s, written here from its closed-form derivatives
+        self.h0 = d.entry_gap - 0.5 * d.e if prob.program.compensated else 0.0
+        self.corner_on = prob.p[m.P_CORNER] > 0.5
+        self.reach = self.r + 0.5 * self.e
+        if not self.curved:
+            self.corner = (self.rho_e, self.reach)
+        else:
+            x, y, x1, y1 = self._flank_path(-self.alpha0)[:4]
+            nrm = math.hypot(x1, y1)
+            self.corner = (x + self.reach * y1 / nrm, y - self.reach * x1 / nrm)
+
+    def _shift(self, al: float) -> tuple[float, float]:
+        """h and dh/dalpha of a compensated entry (0 elsewhere)."""
+        if self.h0 == 0.0 or al >= -self.alpha_p:
+            return 0.0, 0.0
+        span = self.alpha0 - self.alpha_p
+        t = (al + self.alpha0) / span
+        smooth = t**5 * (126 - 420 * t + 540 * t * t - 315 * t**3 + 70 * t**4)
+        dsmooth = 630 * t**4 * (1 - t) ** 4
+        return self.h0 * (1 - smooth), -self.h0 * dsmooth / span
+
+    def _flank_path(self, al: float) -> tuple[float, float, float, float]:
+        """The flank's generating path (the entry path shifted by h along its unit normal)
+        and its first derivative: (x, y, x', y')."""
+        x, y, x1, y1, x2, y2 = self._path(al)
+        h, dh = self._shift(al)
+        if h == 0.0 and dh == 0.0:
+            return x, y, x1, y1
+        ln = math.hypot(x1, y1)
+        nx, ny = y1 / ln, -x1 / ln
+        dot = (x1 * x2 + y1 * y2) / ln**3
+        dnx, dny = y2 / ln - y1 * dot, -x2 / ln + x1 * dot
+        return x + h * nx, y + h * ny, x1 + dh * nx + h * dnx, y1 + dh * ny + h * dny
+
+    def _corner_offset(self, px: float, py: float) -> tuple[float, float, float] | None:
+        """(s, nx, ny) of the mouth corner seen from the point, None with the corner off."""
+        if not self.corner_on:
+            return None
+        dx, dy = self.corner[0] - px, self.corner[1] - py
+        dist = math.hypot(dx, dy)
+        return (self.reach - dist, dx / dist, dy / dist)
 
     # -- the design's entry path (eq. 15) and the foot point ------------------------------
     def _path(self, al: float) -> tuple[float, ...]:
@@ -77,26 +119,40 @@ class ReferenceModel:
         return c0 + c1 + c2
 
     def offset(self, px: float, py: float) -> tuple[float, float, float] | None:
-        """(s, nx, ny) of the +y side for the wheel-frame point, None beyond the mouth."""
+        """(s, nx, ny) of the +y side for the wheel-frame point; beyond the mouth the corner's,
+        None with the corner off."""
         if not self.curved or px <= self.rho_p:
-            return None if px > self.rho_e * (1 + 1e-12) else (py, 0.0, 1.0)
+            return self._corner_offset(px, py) if px > self.rho_e * (1 + 1e-12) \
+                else (py, 0.0, 1.0)
         rp = math.hypot(px, py)
         cg = (self.a**2 + self.b**2 - rp * rp) / (2 * self.a * self.b)
         al = -math.acos(min(1.0, max(-1.0, cg)))
         al = min(max(al, -1.5 * self.alpha0 + 0.5 * self.alpha_p), -self.alpha_p)
-        for _ in range(20):
-            x, y, x1, y1, x2, y2 = self._path(al)
-            f = (px - x) * x1 + (py - y) * y1
-            fp = -(x1 * x1 + y1 * y1) + (px - x) * x2 + (py - y) * y2
-            dal = f / fp
-            al -= dal
-            if abs(dal) < 1e-14:
-                break
+        if self.h0 == 0.0:
+            for _ in range(20):
+                x, y, x1, y1, x2, y2 = self._path(al)
+                f = (px - x) * x1 + (py - y) * y1
+                fp = -(x1 * x1 + y1 * y1) + (px - x) * x2 + (py - y) * y2
+                dal = f / fp
+                al -= dal
+                if abs(dal) < 1e-14:
+                    break
+        else:  # the shifted path: Newton with a central-difference derivative
+            def foot(u: float) -> float:
+                x, y, x1, y1 = self._flank_path(u)
+                return (px - x) * x1 + (py - y) * y1
+
+            for _ in range(30):
+                du = 1e-6
+                dal = foot(al) / ((foot(al + du) - foot(al - du)) / (2 * du))
+                al -= dal
+                if abs(dal) < 1e-13:
+                    break
         if al < -self.alpha0 * (1 + 1e-12):
-            return None
+            return self._corner_offset(px, py)
         if al > -self.alpha_p:
             return (py, 0.0, 1.0)
-        x, y, x1, y1, _, _ = self._path(al)
+        x, y, x1, y1 = self._flank_path(al)
         nrm = math.hypot(x1, y1)
         nx, ny = y1 / nrm, -x1 / nrm
         return ((px - x) * nx + (py - y) * ny, nx, ny)
@@ -186,7 +242,8 @@ def simulate_reference(design: GenevaDesign, kind: str | MotionProgram = "combin
     atol = np.full(m.N_STATE, 1e30)
     atol[:2] = prob.atol / params.tolerance * scale
     y0 = np.zeros(m.N_STATE)
-    y0[0] = prob.beta_hold
+    y0[0] = prob.beta_release
+    y0[1] = prob.omega_release
     t0 = 0.0
     ts: list[np.ndarray] = []
     ys: list[np.ndarray] = []

@@ -19,9 +19,20 @@ penetration of the pin circle into the +y flank is exactly
 
 because the flank is a parallel curve of the path (valid within the curvature radius of the
 path, which is metres here against a clearance of 0.1 mm). The -y flank uses the mirrored
-point (px, -py). Beyond the slot bottom the straight flank is continued; beyond the mouth
-(foot point before alpha = -alpha0) there is no flank: the pin is outside the slot (the mouth
-corner is not modelled).
+point (px, -py). Beyond the slot bottom the straight flank is continued.
+
+**Compensated entry** (:mod:`genevakit.entry_gap`): the flank is the parallel at r + e/2 of the
+*shifted* path :math:`\tilde C = C + h n` on the curved section; the foot point and the
+normal are those of :math:`\tilde C` (:func:`genevakit.pin_path.shifted_point`), the
+penetration is again :math:`(P - \tilde C)\cdot\tilde n - e/2`, exact as above.
+
+**Mouth corner.** The flank ends at the mouth (alpha = -alpha0) in a sharp corner M, the
+flank's end point. A pin centre whose foot point lies beyond the mouth can only touch that
+corner: its penetration is :math:`r - |M - P|` along the normal :math:`(M - P)/|M - P|`, so the
+pin rolls over the corner as it leaves (and meets it first if the wheel is released out of
+place); the penetration is continuous across the mouth normal. With ``corner`` off the pin is
+outside the slot there (no flank), as before this model. The rim beyond the corner is not
+modelled (a pin beyond the mouth moves away from it).
 """
 
 from __future__ import annotations
@@ -32,7 +43,7 @@ import numpy as np
 from numba import njit
 
 from .. import _kernel_cache  # noqa: F401  (cache locators first: see _kernel_cache)
-from ..pin_path import path_point
+from ..pin_path import law_derivative, path_point, shifted_point
 from ..program import MotionProgram
 
 #: Newton iterations of the foot-point solve (converges in 2-3 from the radial guess).
@@ -52,19 +63,37 @@ OUTSIDE = 1  #: pin centre beyond the mouth: no flank
 
 
 @njit(cache=True)
+def _corner(px: float, py: float, corner: np.ndarray) -> tuple[float, float, float, int]:
+    """The mouth corner M = corner[1:3] seen from P: (r + e/2 - |M - P|, normal to M, status);
+    OUTSIDE when corner[0] (the switch) is off."""
+    if corner[0] < 0.5:
+        return 0.0, 0.0, 1.0, OUTSIDE
+    dx = corner[1] - px
+    dy = corner[2] - py
+    dist = math.sqrt(dx * dx + dy * dy)
+    if dist == 0.0:
+        return corner[3], 0.0, 1.0, INSIDE
+    return corner[3] - dist, dx / dist, dy / dist, INSIDE
+
+
+@njit(cache=True)
 def flank_offset(px: float, py: float, a: float, b: float, alpha0: float, alpha_p: float,
-                 rho_p: float, rho_e: float, curved: bool,
-                 table: np.ndarray) -> tuple[float, float, float, int]:
-    """Signed distance s of P from the entry path along its normal, and the normal.
+                 rho_p: float, rho_e: float, curved: bool, table: np.ndarray,
+                 shift: np.ndarray, corner: np.ndarray) -> tuple[float, float, float, int]:
+    """Signed distance s of P from the flank's generating path along its normal, and the
+    normal.
 
     Returns (s, nx, ny, status): s > 0 on the +y side; the +y-flank penetration is s - e/2.
-    status OUTSIDE when the foot point lies beyond the mouth (no flank there). ``table``: the
-    curved section's law (:mod:`genevakit.pin_path`).
+    ``table``: the curved section's law (:mod:`genevakit.pin_path`); ``shift``: the flank
+    shift h of a compensated entry (a law table; an uncompensated slot passes
+    :data:`genevakit.pin_path.EMPTY_TABLE`, whose interval is empty: never shifted);
+    ``corner``: [switch, M_x, M_y, r + e/2] of the +y flank's mouth corner. Beyond the mouth
+    the corner's distance (see the module), or status OUTSIDE with the corner switched off.
     """
     if not curved or px <= rho_p:
         # straight section psi = 0, continued beyond the bottom: C = (x, 0), n = (0, 1)
         if px > rho_e * (1.0 + MOUTH_TOLERANCE):
-            return 0.0, 0.0, 1.0, OUTSIDE
+            return _corner(px, py, corner)
         return py, 0.0, 1.0, INSIDE
     # radial first guess: rho(alpha) = |P|, alpha in [-alpha0, -alpha_p]
     rp = math.sqrt(px * px + py * py)
@@ -78,11 +107,15 @@ def flank_offset(px: float, py: float, a: float, b: float, alpha0: float, alpha_
         al = -alpha_p
     x = y = x1 = y1 = 0.0
     foot = al
+    shifted = shift[0, 1] > shift[0, 0]
     # one path_point call site (the kernel is inlined wherever it is called: a second site
     # would double the compile time of every caller); the extra pass evaluates the point of
     # the last update when Newton has not stopped by itself
     for it in range(NEWTON_ITERATIONS + 1):
         x, y, x1, y1, x2, y2 = path_point(al, a, b, alpha_p, curved, table)
+        if shifted and al < -alpha_p:
+            h, h1, h2, _, _ = law_derivative(shift, al)
+            x, y, x1, y1, x2, y2 = shifted_point(x, y, x1, y1, x2, y2, h, h1, h2)
         if it == NEWTON_ITERATIONS:
             break
         dx = px - x
@@ -96,7 +129,7 @@ def flank_offset(px: float, py: float, a: float, b: float, alpha0: float, alpha_
         al = foot
     # where the foot point lies: from the Newton estimate, accurate to ~step^2
     if foot < -alpha0 * (1.0 + MOUTH_TOLERANCE):
-        return 0.0, 0.0, 1.0, OUTSIDE
+        return _corner(px, py, corner)
     if foot > -alpha_p:  # numerically on the straight side of the junction
         return py, 0.0, 1.0, INSIDE
     norm = math.sqrt(x1 * x1 + y1 * y1)
@@ -105,15 +138,30 @@ def flank_offset(px: float, py: float, a: float, b: float, alpha0: float, alpha_
     return (px - x) * nx + (py - y) * ny, nx, ny, INSIDE
 
 
-def penetration(px: float, py: float, program: MotionProgram) -> tuple[float, float]:
+def mouth_corner(program: MotionProgram, on: bool = True) -> np.ndarray:
+    """The ``corner`` argument of :func:`flank_offset`: [switch, M_x, M_y, r + e/2], M the +y
+    flank's end point at the mouth (alpha = -alpha0) in the wheel frame. [m]"""
+    from ..contour import flank_points
+
+    d = program.design
+    with np.errstate(invalid="ignore", divide="ignore"):
+        mx, my = flank_points(program, np.array([-d.alpha0]))[:, 0]
+    return np.array([1.0 if on else 0.0, float(mx), float(my), d.r + 0.5 * d.e])
+
+
+def penetration(px: float, py: float, program: MotionProgram, *,
+                corner: bool = True) -> tuple[float, float]:
     """Plain-Python helper: (delta_pos, delta_neg) [m] of both flanks of the program's slot for
-    a wheel-frame pin centre (px, py) [m]. -inf outside."""
+    a wheel-frame pin centre (px, py) [m]; beyond the mouth the corner's (see the module), or
+    -inf with ``corner`` off."""
     d = program.design
     rho_p = math.sqrt(d.a**2 + d.b**2 - 2 * d.a * d.b * math.cos(d.alpha_p))
     rho_e = math.sqrt(d.a**2 + d.b**2 - 2 * d.a * d.b * math.cos(d.alpha0))
+    shift = program.shift_table
+    mc = mouth_corner(program, corner)
     out = []
     for y in (py, -py):
         s, _, _, status = flank_offset(px, y, d.a, d.b, d.alpha0, d.alpha_p, rho_p, rho_e,
-                                       program.curved, program.path_table)
+                                       program.curved, program.path_table, shift, mc)
         out.append(-math.inf if status == OUTSIDE else s - 0.5 * d.e)
     return out[0], out[1]

@@ -52,6 +52,10 @@ from .parameters import DynamicsParameters, WheelInertia, check_parameters
 from .problem import Problem
 from .result import DynamicsResult
 
+#: Chunks of the run past the mouth (:data:`.problem.EXIT_OVERRUN_DEG`): the run stops at the
+#: end of the first chunk that ends out of contact.
+OVERRUN_CHUNKS = 20
+
 # integrator state vector layout
 S_T, S_H, S_V0, S_FLANK, S_STEPS, S_REJECTED, S_NOUT, S_NRHS = 0, 1, 2, 3, 4, 5, 6, 7
 N_SOLVER_STATE = 8
@@ -401,7 +405,10 @@ def simulate(design: GenevaDesign, kind: str | MotionProgram = "combined",
     out_y = np.empty((cap, m.N_STATE))
     out_d = np.empty((cap, m.N_DIAG))
     out_c = np.empty((cap, 3, m.N_DYNAMIC))
-    bounds = np.linspace(0.0, prob.t_end, chunks + 1)[1:]
+    bounds = np.linspace(0.0, prob.t_mouth, chunks + 1)[1:]  # a step ends at the mouth
+    if prob.t_end > prob.t_mouth:  # past the mouth in short chunks, until the pin lets go
+        bounds = np.append(bounds, np.linspace(prob.t_mouth, prob.t_end,
+                                               OVERRUN_CHUNKS + 1)[1:])
     i = 0
     while i < len(bounds):
         status = integrate(prob.p, prob.table, y, s, float(bounds[i]), prob.atol, prob.h_min,
@@ -415,11 +422,22 @@ def simulate(design: GenevaDesign, kind: str | MotionProgram = "combined",
             out_c = np.resize(out_c, (cap, 3, m.N_DYNAMIC))
             continue
         if status not in (OK, PAUSED):
+            if s[S_T] > prob.t_mouth:  # past the mouth: keep what is done, say where it stopped
+                notes.append(
+                    f"the run past the mouth (the pin rolling over the mouth corner) was cut at "
+                    f"{math.degrees(-design.alpha0 + design.omega1 * s[S_T]):.3f} deg: "
+                    f"{_REASONS.get(status, 'the solver stopped')}")
+                break
             _fail(status, s, prob)
         if status == OK:
             i += 1
+            last = int(s[S_NOUT]) - 1
+            if s[S_T] > prob.t_mouth and max(out_d[last, m.D_DPOS], out_d[last, m.D_DNEG]) < 0.0:
+                break  # past the mouth and out of contact: the pin has left the slot
         if progress is not None:
             progress(min(1.0, s[S_T] / prob.t_end))
+    if progress is not None and s[S_T] < prob.t_end:
+        progress(1.0)  # the pin left the slot before the end of the overrun
     n = int(s[S_NOUT])
     wall = time.perf_counter() - wall0
     stats = {"accepted_steps": n - 1, "rejected_steps": int(s[S_REJECTED]),
@@ -428,6 +446,11 @@ def simulate(design: GenevaDesign, kind: str | MotionProgram = "combined",
     jerk = eom_jerk(t, y, d, prob.p, prob.table, JERK_STEP * prob.t_end)
     dense = DenseOutput(t, y, out_c[:n].copy(), d[:, m.D_V0].copy(), prob.p, prob.table)
     return DynamicsResult.from_arrays(prob, t, y, d, stats, notes, jerk, dense)
+
+
+_REASONS = {TOO_MANY_STEPS: "max_steps reached (a stiff contact or resisting torque at "
+                            "standstill)", STEP_UNDERFLOW: "step size underflow",
+            NOT_FINITE: "the state became NaN or infinite"}
 
 
 def _fail(status: int, s: np.ndarray, prob: Problem) -> None:

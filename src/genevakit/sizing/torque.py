@@ -43,7 +43,7 @@ from ..design import GenevaDesign
 from ..dynamics.contact import step
 from ..dynamics.friction import friction_coefficient
 from ..dynamics.parameters import DynamicsParameters
-from ..dynamics.slot import OUTSIDE, flank_offset
+from ..dynamics.slot import OUTSIDE, flank_offset, mouth_corner
 from ..program import MotionProgram
 from .flank import FlankTable
 
@@ -158,6 +158,8 @@ def kinetostatic(design: GenevaDesign, program: MotionProgram, params: DynamicsP
     far = 0
     curved = program.curved
     law_table = program.path_table
+    shift = program.shift_table
+    corner = mouth_corner(program, False)  # the pin on its path never passes the mouth
     rho_p = math.sqrt(d.a**2 + d.b**2 - 2 * d.a * d.b * math.cos(d.alpha_p))
     rho_e = math.sqrt(d.a**2 + d.b**2 - 2 * d.a * d.b * math.cos(d.alpha0))
     on_own = ((flank > 0) == (alpha <= 0.0)) & np.all(np.isfinite(own_normal), axis=0)
@@ -165,7 +167,8 @@ def kinetostatic(design: GenevaDesign, program: MotionProgram, params: DynamicsP
     for i in np.flatnonzero(~on_own):
         s = flank[i]
         dist, nx, ny, status = flank_offset(pw[0, i], s * pw[1, i], d.a, d.b, d.alpha0,
-                                            d.alpha_p, rho_p, rho_e, curved, law_table)
+                                            d.alpha_p, rho_p, rho_e, curved, law_table,
+                                            shift, corner)
         if status == OUTSIDE:
             nx, ny, dist = 0.0, 1.0, s * pw[1, i]
         normal[:, i] = (nx, s * ny)
