@@ -32,14 +32,16 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from . import classic
-from .contour import SlotContours, entry_path_side, slot_contours
+from .contour import SlotContours, entry_path_side, flank_path, slot_contours
 from .distance import points_to_polyline
 from .errors import ParameterError
 from .program import CombinedProgram, MotionProgram
@@ -178,9 +180,10 @@ def _check(name: str, value: float, unit: str, limit: float, relation: str,
                  details=details)
 
 
-def _pin_flank_gap(path: np.ndarray, flank: np.ndarray, r: float) -> tuple[float, float]:
-    """Smallest distance from the pin circle (centres ``path``) to a flank polyline, and the
-    largest sagitta of the polyline's chords, which bounds its error. [m]
+def _pin_flank_gaps(path: np.ndarray, flank: np.ndarray,
+                    r: float) -> tuple[NDArray[np.float64], float]:
+    """Distance from the pin circle (centres ``path``) to a flank polyline at every sample,
+    and the largest sagitta of the polyline's chords, which bounds its error. [m]
 
     Exact nearest-chord distances from every pin-centre sample to the densely sampled flank
     (:func:`genevakit.distance.points_to_polyline`); the flank samples are the design's exact
@@ -192,7 +195,17 @@ def _pin_flank_gap(path: np.ndarray, flank: np.ndarray, r: float) -> tuple[float
     turn = np.abs(np.diff(np.unwrap(np.arctan2(seg[1], seg[0]))))
     # sagitta of a chord h on a circle of curvature kappa ~ turn / h: h^2 kappa / 8
     sag = float(np.max(length[1:] * turn / 8.0)) if turn.size else 0.0
-    return float(dist.min() - r), sag
+    return dist - r, sag
+
+
+def _gap_check(name: str, gaps: NDArray[np.float64], designed: NDArray[np.float64],
+               allowance: float, description: str, **details: Any) -> CheckResult:
+    """The gap at every sample against the designed gap there (e/2 on a plain slot): the
+    value is the gap where it falls furthest below its design, the limit that design less
+    the allowance. [mm]"""
+    i = int(np.argmin(gaps - designed))
+    return _check(name, gaps[i] * MM_PER_M, "mm", (designed[i] - allowance) * MM_PER_M, ">=",
+                  description, **details)
 
 
 def min_wheel_speed(program: MotionProgram) -> tuple[float, float]:
@@ -235,6 +248,43 @@ def min_wheel_speed(program: MotionProgram) -> tuple[float, float]:
     return best
 
 
+#: Largest peak acceleration of the contact motion of a compensated entry over the program's
+#: (what the lag's change may add). [-]
+CONTACT_PEAK_LIMIT = 1.01
+
+
+def _compensation_checks(program: MotionProgram, sc: SlotContours, own: NDArray[np.float64],
+                         tol: float) -> list[CheckResult]:
+    """The checks of a clearance-compensated entry (:mod:`genevakit.entry_gap`)."""
+    from .contact_motion import contact_motion
+    from .pin_path import law_derivatives
+
+    d = program.design
+    out = [_check("entry_gap", abs(float(own[0]) - d.entry_gap) * MM_PER_M, "mm",
+                  tol * MM_PER_M, "<=",
+                  "gap between the pin and its flank at the mouth equals entry_gap_mm",
+                  measured_mm=float(own[0]) * MM_PER_M, designed_mm=d.entry_gap_mm)]
+    # C4 at the junction: the flank shift and its first four derivatives vanish there,
+    # scaled by e/2 / (alpha0 - alpha_p)^k
+    span = d.alpha0 - d.alpha_p
+    h = law_derivatives(program.shift_table, np.array([-d.alpha_p]))[:, 0]
+    rel = np.abs(h) * span ** np.arange(5) / (0.5 * d.e)
+    out.append(_check("entry_gap_continuity", float(rel.max()), "scaled",
+                      CONTINUITY_TOLERANCE, "<=",
+                      "the compensated flank joins the straight one C4 at the junction",
+                      jumps_mm_per_rad={f"d{k}": float(v) * MM_PER_M for k, v in enumerate(h)}))
+    cm = contact_motion(program)
+    peak = np.abs(program.sample(4001).derivatives[2]).max()
+    out.append(_check("contact_motion", cm.peak_acceleration() / peak, "ratio",
+                      CONTACT_PEAK_LIMIT, "<=",
+                      "peak acceleration of the wheel riding the compensated flank / the "
+                      "program's", lag_at_mouth_deg=math.degrees(cm.lag_at_mouth),
+                      lag_at_junction_deg=math.degrees(cm.lag_at_junction),
+                      entry_speed_rad_rad=cm.entry_speed,
+                      entry_acceleration_rad_rad2=cm.entry_acceleration))
+    return out
+
+
 def run_checks(program: MotionProgram, *, n: int = CHECK_SAMPLES,
                contours: SlotContours | None = None,
                pressure_angle_limit_deg: float = PRESSURE_ANGLE_LIMIT_DEG) -> CheckReport:
@@ -270,21 +320,27 @@ def run_checks(program: MotionProgram, *, n: int = CHECK_SAMPLES,
                       max_offset_mm=side.max_offset_m * MM_PER_M,
                       alpha_deg=float(np.degrees(side.alpha_rad))))
     tol = CONTINUITY_TOLERANCE * scale
-    gap, sag = _pin_flank_gap(sc.entry_path, sc.flank_neg, d.r)
-    out.append(_check("far_flank_clearance", gap * MM_PER_M, "mm",
-                      (0.5 * d.e - tol - sag) * MM_PER_M, ">=",
-                      "gap between the driving pin and the far flank (>= e/2)"))
-    own, sag = _pin_flank_gap(sc.entry_path, sc.flank_pos, d.r)
-    out.append(_check("own_flank_clearance", own * MM_PER_M, "mm",
-                      (0.5 * d.e - tol - sag) * MM_PER_M, ">=",
-                      "the pin never cuts into its own flank elsewhere (global undercut)",
-                      chord_sagitta_mm=sag * MM_PER_M))
+    # the designed gap: e/2, or that of a clearance-compensated entry (entry_gap_mm at the
+    # mouth, e/2 from the junction on)
+    designed = sc.gap if sc.gap is not None else np.full(sc.alpha.size, 0.5 * d.e)
+    far_note = "(>= e/2)" if not sc.compensated else "(>= the designed gap)"
+    gaps, sag = _pin_flank_gaps(sc.entry_path, sc.flank_neg, d.r)
+    out.append(_gap_check("far_flank_clearance", gaps, designed, tol + sag,
+                          f"gap between the driving pin and the far flank {far_note}"))
+    gaps, sag = _pin_flank_gaps(sc.entry_path, sc.flank_pos, d.r)
+    out.append(_gap_check("own_flank_clearance", gaps, designed, tol + sag,
+                          "the pin never cuts into its own flank elsewhere (global undercut)",
+                          chord_sagitta_mm=sag * MM_PER_M))
+    if sc.compensated:
+        out.extend(_compensation_checks(program, sc, gaps, tol))
 
     pa = np.degrees(np.nanmax(geo.pressure_angle))  # over -alpha0..0, the exit mirrors it
     out.append(_check("pressure_angle", pa, "deg", pressure_angle_limit_deg, "<=",
                       "largest pressure angle on the wheel"))
 
-    k = geo.curvature
+    # the flank is the offset by r + e/2 of the pin path, or of the shifted path of a
+    # compensated entry: that path's concave radius must exceed the offset
+    k = (flank_path(program, sc.alpha) if sc.compensated else geo).curvature
     concave = curved & (k < 0.0)
     r_concave = float(np.min(-1.0 / k[concave])) if concave.any() else float("inf")
     with np.errstate(divide="ignore"):
@@ -322,8 +378,15 @@ def run_checks(program: MotionProgram, *, n: int = CHECK_SAMPLES,
 
     flare = (sc.flank_pos[1] - sc.offset) * MM_PER_M
     narrowest = float(flare.min())
+    # a compensated entry narrows the mouth by design, down to r + entry gap
+    allowed = (float(designed.min()) - 0.5 * d.e) * MM_PER_M
+    details: dict[str, Any] = {"narrowest_mm": narrowest}
+    if sc.compensated:
+        details.update(narrowest_allowed_mm=allowed,
+                       mouth_width_mm=2.0 * float(sc.flank_pos[1, 0]) * MM_PER_M)
     out.append(_check("mouth_flare", float(flare.max()), "mm", 0.0, ">=",
-                      "largest opening of a flank beyond r + e/2; fails if the slot narrows",
-                      passed=narrowest >= -CONTINUITY_TOLERANCE * scale * MM_PER_M,
-                      narrowest_mm=narrowest))
+                      "largest opening of a flank beyond r + e/2; fails if the slot narrows"
+                      + (" below r + entry gap" if sc.compensated else ""),
+                      passed=narrowest >= allowed - CONTINUITY_TOLERANCE * scale * MM_PER_M,
+                      **details))
     return CheckReport(program.kind, tuple(out))

@@ -251,6 +251,22 @@ class Geneva:
         return self._cached(("checks", kind), lambda: run_checks(
             self.program(kind), contours=self.contours(kind, CHECK_SAMPLES)))
 
+    def contact_motion(self, kind: str = "combined") -> Any:
+        """The wheel's motion while the pin rides its driving flank (rigid, with clearance):
+        the lag behind the program (:mod:`genevakit.contact_motion`)."""
+        from .contact_motion import contact_motion
+
+        return self._cached(("contact_motion", kind),
+                            lambda: contact_motion(self.program(kind)))
+
+    def locking_play(self, kind: str = "combined") -> Any:
+        """The wheel's angular play in its lock, from the drawn wheel's running clearance
+        (:mod:`genevakit.locking_play`)."""
+        from .locking_play import locking_play
+
+        wheel = self.wheel(kind)
+        return locking_play(self.design, wheel.lock_radius_mm - wheel.locking_disc_radius_mm)
+
     def peaks(self, kind: str = "combined") -> MotionPeaks:
         """Peak speed, acceleration and jerk of the motion program, and entry/exit values."""
         from .summary import motion_peaks

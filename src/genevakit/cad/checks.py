@@ -61,6 +61,8 @@ from shapely.geometry import LineString, Polygon
 
 from ..checks import CheckReport, CheckResult, check
 from ..distance import points_to_polyline
+from ..entry_gap import designed_gap
+from ..units import MM_PER_M
 from .features import narrow_features
 from .model import CadModel
 
@@ -592,14 +594,31 @@ def pin_slot_clearance(model: CadModel) -> tuple[CheckResult, CheckResult, dict[
     neg = OutlineDistance([half * np.array([1.0, -1.0])])
     a, b = d.center_distance_mm, float(d.crank_radius_mm)
 
+    # the designed gap: e/2, or that of a clearance-compensated entry (entry_gap_mm at the
+    # mouth, e/2 from the junction on; mirrored on exit); the gaps below are measured against
+    # it: "shortfall" = gap - designed gap + e/2, which is the gap itself on a plain slot
+    compensated = model.program.compensated
+    e2 = 0.5 * d.clearance_mm
+
+    def designed(alpha: NDArray[np.float64]) -> NDArray[np.float64]:
+        if not compensated:
+            return np.full(np.shape(alpha), e2)
+        return designed_gap(d, np.asarray(alpha, dtype=float)) * MM_PER_M
+
+    # largest |d designed / d alpha|: (e/2 - g0) max s' / (alpha0 - alpha_p), s' <= 630/256
+    slope = (e2 - d.entry_gap_mm) * 630.0 / 256.0 / (d.alpha0 - d.alpha_p) if compensated \
+        else 0.0
+
     def side_gap(alpha: NDArray[np.float64], contact: bool) -> NDArray[np.float64]:
         c = pin_centres(model, alpha, "engaged")
         gp = pos.distance(c) - d.pin_radius_mm
         gn = neg.distance(c) - d.pin_radius_mm
         drive_pos = alpha <= 0.0
         if contact:
-            return np.asarray(np.where(drive_pos, gp, gn), dtype=float)
-        return np.asarray(np.where(drive_pos, gn, gp), dtype=float)
+            g = np.where(drive_pos, gp, gn)
+        else:
+            g = np.where(drive_pos, gn, gp)
+        return np.asarray(g if not compensated else g - designed(alpha) + e2, dtype=float)
 
     a0 = d.alpha0
     der = model.program.derivatives(np.linspace(-a0, a0, 4001))
@@ -611,10 +630,9 @@ def pin_slot_clearance(model: CadModel) -> tuple[CheckResult, CheckResult, dict[
         # b + rho max|beta'| on the interval (see InterferenceAnalysis._local_lipschitz)
         w = np.maximum(np.abs(model.program.derivatives(a0_)[1]),
                        np.abs(model.program.derivatives(a1_)[1]))
-        return np.asarray(b + arm * np.minimum(w + 0.5 * (a1_ - a0_) * accel, speed),
+        return np.asarray(b + arm * np.minimum(w + 0.5 * (a1_ - a0_) * accel, speed) + slope,
                           dtype=float)
 
-    e2 = 0.5 * d.clearance_mm
     res = model.resolved.interference_resolution_mm
     pos_line, neg_line = LineString(half), LineString(half * np.array([1.0, -1.0]))
     shapely.prepare(pos_line)
@@ -628,6 +646,8 @@ def pin_slot_clearance(model: CadModel) -> tuple[CheckResult, CheckResult, dict[
         gp = shapely.distance(segs, pos_line)
         g = np.where(a1_ <= 0.0, gn, np.where(a0_ > 0.0, gp, np.minimum(gn, gp)))
         sag = 0.125 * pin_path_curvature_bound(model, "engaged") * (a1_ - a0_) ** 2
+        if compensated:  # the designed gap is monotone on each half: its largest at an end
+            g = g - np.maximum(designed(a0_), designed(a1_)) + e2
         return np.asarray(g - d.pin_radius_mm - sag, dtype=float)
 
     al, g_free, lb = adaptive_min(lambda x: side_gap(x, False), -a0, a0, lip, e2, res,
@@ -635,9 +655,11 @@ def pin_slot_clearance(model: CadModel) -> tuple[CheckResult, CheckResult, dict[
     g_contact = side_gap(al, True)
     i = int(np.argmin(g_free))
     j = int(np.argmax(g_free))
+    note = "" if not compensated else " (of the compensated entry: the gap less the " \
+        "designed gap, plus e/2)"
     free = _check("pin clearance, non-contact side", float(g_free[i]), "mm", e2, ">=",
-                  f"smallest gap to the free flank (limit e/2, allowance {2 * tol:g} mm for the "
-                  f"chord error); largest stand-off {g_free[j]:.4f} mm at alpha = "
+                  f"smallest gap{note} to the free flank (limit e/2, allowance {2 * tol:g} mm "
+                  f"for the chord error); largest stand-off {g_free[j]:.4f} mm at alpha = "
                   f"{math.degrees(al[j]):.2f} deg",
                   {"alpha_deg": math.degrees(float(al[i]))}, slack=2 * tol)
     k = int(np.argmin(g_contact))

@@ -165,3 +165,38 @@ def penetration(px: float, py: float, program: MotionProgram, *,
                                        program.curved, program.path_table, shift, mc)
         out.append(-math.inf if status == OUTSIDE else s - 0.5 * d.e)
     return out[0], out[1]
+
+
+@njit(cache=True)
+def contact_angles(alpha: np.ndarray, beta_guess: np.ndarray, side: float, a: float, b: float,
+                   alpha0: float, alpha_p: float, rho_p: float, rho_e: float, curved: bool,
+                   table: np.ndarray, shift: np.ndarray, corner: np.ndarray,
+                   half_e: float) -> np.ndarray:
+    """Wheel angles at which the pin (crank angles alpha) touches the flank ``side`` (+1:
+    +y, -1: -y) with zero penetration: Newton on beta from ``beta_guess``. [rad]
+
+    The penetration's beta-derivative is n . dP_w/dbeta with dP_w/dbeta = (P_wy, -P_wx) (the
+    wheel frame turns with the wheel), so Newton converges quadratically; it stops at a
+    step below 1e-15 rad.
+    """
+    n = alpha.shape[0]
+    out = np.empty(n)
+    for i in range(n):
+        al = alpha[i]
+        pfx = a - b * math.cos(al)
+        pfy = b * math.sin(al)
+        beta = beta_guess[i]
+        for _ in range(40):
+            cb = math.cos(beta)
+            sb = math.sin(beta)
+            px = pfx * cb + pfy * sb
+            py = -pfx * sb + pfy * cb
+            s, nx, ny, _ = flank_offset(px, side * py, a, b, alpha0, alpha_p, rho_p, rho_e,
+                                        curved, table, shift, corner)
+            ny = side * ny
+            step = (s - half_e) / (nx * py - ny * px)
+            beta -= step
+            if abs(step) < 1e-15:
+                break
+        out[i] = beta
+    return out

@@ -1,0 +1,136 @@
+r"""The wheel's motion while the pin rides its flank: the motion a slot with clearance implies.
+
+With clearance the wheel does not follow its motion program exactly: while the pin drives
+the +y flank (the wheel accelerates, alpha < 0) the wheel lags the program by the angle that
+puts the pin against that flank, and while it brakes on the -y flank (alpha > 0) it leads
+it. For a rigid pin and slot this *contact motion* is
+
+.. math:: \beta_c(\alpha): \quad \delta_\pm\big(R(-\beta_c)\,P(\alpha)\big) = 0
+
+(zero penetration of the pin, at its crank position P(alpha), into that flank; the exact
+penetration of :mod:`genevakit.dynamics.slot`, so the same flank as the dynamics and the
+drawing). On an uncompensated slot the lag is about e / (2 rho) throughout; a
+clearance-compensated entry (:mod:`genevakit.entry_gap`) makes it grow from g0 / rho at the
+mouth to e / (2 rho) at the junction, which adds -lag'' to the wheel's acceleration. With
+g0 = 0 the contact motion starts at the hold angle with zero speed and zero acceleration: the
+pin meets the flank without an impact.
+
+beta_c is solved by Newton at Chebyshev points of each section (entry curve, straight middle)
+and differentiated as the Chebyshev interpolant, which converges spectrally for these smooth
+functions (the tests compare it with finite differences of the solved angles).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.polynomial import chebyshev as cheb
+from numpy.typing import NDArray
+
+from .dynamics.slot import contact_angles, mouth_corner
+from .program import MotionProgram
+
+#: Chebyshev points per section.
+NODES = 48
+
+
+@dataclass(frozen=True, repr=False)
+class ContactMotion:
+    """The contact motion of the driving (+y) flank over the entry half, -alpha0..0.
+
+    ``sections``: (lo, hi, Chebyshev coefficients of beta_c in the section's variable).
+    Angles in radians; derivatives with respect to the crank angle.
+    """
+
+    program: MotionProgram
+    sections: tuple[tuple[float, float, NDArray[np.float64]], ...]
+
+    def __repr__(self) -> str:
+        return (f"ContactMotion({self.program.kind}, lag {math.degrees(self.lag_at_mouth):.4g}"
+                f" deg at the mouth, entry speed {self.entry_speed:.3g} rad/rad, entry "
+                f"acceleration {self.entry_acceleration:.3g} rad/rad^2)")
+
+    def derivatives(self, alpha: Any, order: int = 2) -> NDArray[np.float64]:
+        """beta_c and its alpha-derivatives up to ``order`` at crank angles in [-alpha0, 0],
+        shape (order + 1, n). [rad/rad^k]"""
+        al = np.atleast_1d(np.asarray(alpha, dtype=float))
+        out = np.full((order + 1, al.size), np.nan)
+        for k, (lo, hi, c) in enumerate(self.sections):
+            last = k == len(self.sections) - 1
+            on = (al >= lo) & ((al <= hi) if last else (al < hi))
+            if not on.any():
+                continue
+            x = (2.0 * al[on] - lo - hi) / (hi - lo)
+            dc = c
+            for j in range(order + 1):
+                out[j, on] = cheb.chebval(x, dc) * (2.0 / (hi - lo)) ** j
+                dc = cheb.chebder(dc)
+        return out
+
+    def lag(self, alpha: Any) -> NDArray[np.float64]:
+        """beta_program - beta_c: how far the wheel lags its program. [rad]"""
+        al = np.atleast_1d(np.asarray(alpha, dtype=float))
+        return np.asarray(self.program.derivatives(al)[0] - self.derivatives(al, 0)[0])
+
+    @property
+    def lag_at_mouth(self) -> float:
+        return float(self.lag([-self.program.design.alpha0])[0])
+
+    @property
+    def lag_at_junction(self) -> float:
+        return float(self.lag([-self.program.design.alpha_p])[0])
+
+    @property
+    def entry_speed(self) -> float:
+        """beta_c' at entry: 0 for a gentle first contact. [rad/rad]"""
+        return float(self.derivatives([-self.program.design.alpha0], 1)[1, 0])
+
+    @property
+    def entry_acceleration(self) -> float:
+        """beta_c'' at entry. [rad/rad^2]"""
+        return float(self.derivatives([-self.program.design.alpha0], 2)[2, 0])
+
+    def peak_acceleration(self, n: int = 2001) -> float:
+        """Largest |beta_c''| over the entry half (sampled densely; the interpolant is smooth
+        on each section). [rad/rad^2]"""
+        d = self.program.design
+        al = np.linspace(-d.alpha0, 0.0, n)
+        return float(np.nanmax(np.abs(self.derivatives(al, 2)[2])))
+
+    def to_dict(self) -> dict[str, Any]:
+        w1 = self.program.design.omega1
+        return {"kind": self.program.kind,
+                "lag_at_mouth_deg": math.degrees(self.lag_at_mouth),
+                "lag_at_junction_deg": math.degrees(self.lag_at_junction),
+                "entry_speed_rad_s": self.entry_speed * w1,
+                "entry_accel_rad_s2": self.entry_acceleration * w1**2,
+                "peak_accel_rad_s2": self.peak_acceleration() * w1**2}
+
+
+def solve_contact_angles(program: MotionProgram, alpha: Any) -> NDArray[np.float64]:
+    """beta_c at crank angles in [-alpha0, 0] by Newton (:func:`contact_angles`). [rad]"""
+    d = program.design
+    al = np.ascontiguousarray(np.atleast_1d(np.asarray(alpha, dtype=float)))
+    rho_p = math.sqrt(d.a**2 + d.b**2 - 2.0 * d.a * d.b * math.cos(d.alpha_p))
+    rho_e = math.sqrt(d.a**2 + d.b**2 - 2.0 * d.a * d.b * math.cos(d.alpha0))
+    guess = np.ascontiguousarray(program.derivatives(al)[0])
+    return np.asarray(contact_angles(al, guess, 1.0, d.a, d.b, d.alpha0, d.alpha_p, rho_p,
+                                     rho_e, program.curved, program.path_table,
+                                     program.shift_table, mouth_corner(program), 0.5 * d.e))
+
+
+def contact_motion(program: MotionProgram, nodes: int = NODES) -> ContactMotion:
+    """The contact motion of the driving flank over the entry half (see the module)."""
+    d = program.design
+    edges = [-d.alpha0, -d.alpha_p, 0.0] if program.curved and d.alpha_p > 0.0 \
+        else [-d.alpha0, 0.0]
+    sections = []
+    x = np.cos(np.pi * (np.arange(nodes) + 0.5) / nodes)  # Chebyshev points of the 1st kind
+    for lo, hi in zip(edges[:-1], edges[1:], strict=True):
+        al = 0.5 * (lo + hi) + 0.5 * (hi - lo) * x
+        beta = solve_contact_angles(program, al)
+        sections.append((lo, hi, cheb.chebfit(x, beta, nodes - 1)))
+    return ContactMotion(program, tuple(sections))
