@@ -67,7 +67,7 @@ class ContactMotion:
             dc = c
             for j in range(order + 1):
                 out[j, on] = cheb.chebval(x, dc) * (2.0 / (hi - lo)) ** j
-                dc = cheb.chebder(dc)
+                dc = np.asarray(cheb.chebder(dc), dtype=float)
         return out
 
     def lag(self, alpha: Any) -> NDArray[np.float64]:
@@ -127,10 +127,10 @@ def contact_motion(program: MotionProgram, nodes: int = NODES) -> ContactMotion:
     d = program.design
     edges = [-d.alpha0, -d.alpha_p, 0.0] if program.curved and d.alpha_p > 0.0 \
         else [-d.alpha0, 0.0]
-    sections = []
+    sections: list[tuple[float, float, NDArray[np.float64]]] = []
     x = np.cos(np.pi * (np.arange(nodes) + 0.5) / nodes)  # Chebyshev points of the 1st kind
     for lo, hi in zip(edges[:-1], edges[1:], strict=True):
         al = 0.5 * (lo + hi) + 0.5 * (hi - lo) * x
         beta = solve_contact_angles(program, al)
-        sections.append((lo, hi, cheb.chebfit(x, beta, nodes - 1)))
+        sections.append((lo, hi, np.asarray(cheb.chebfit(x, beta, nodes - 1), dtype=float)))
     return ContactMotion(program, tuple(sections))
