@@ -32,6 +32,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "serve": ("genevakit.commands.serve", "the live designer in the browser (local web app)"),
     "study": ("genevakit.commands.study",
               "design studies: sweep, tolerance Monte Carlo, optimise"),
+    "engagement": ("genevakit.commands.engagement",
+                   "impact-free engagement study: spikes vs clearance, brake, locking play"),
 }
 
 

@@ -96,6 +96,12 @@ class DesignSummary:
             f"pin radius at entry {d.entry_radius_mm:.3f} mm, at bottom "
             f"{d.bottom_radius_mm:.3f} mm; wheel outer radius {d.outer_radius_mm:.3f} mm",
         ]
+        if d.compensated:
+            lines.append(
+                f"  clearance-compensated entry: gap {d.entry_gap_mm:g} mm between pin and "
+                f"driving flank at the mouth (e/2 = {0.5 * d.clearance_mm:g} mm), blended C4 "
+                f"to e/2 at the junction (combined slot only; checks entry_gap, "
+                f"contact_motion)")
         lines += [f"  note: {n}" for n in d.notes]
         lines.append("")
         lines.append(_format_law(self.law, "solved"))

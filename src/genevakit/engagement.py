@@ -1,0 +1,242 @@
+"""The impact-free engagement study: entry and reversal spikes against clearance and play.
+
+For one design file it runs the index motion of
+
+- three slots: ``classic``, ``combined`` (the plain offset, entry gap e/2) and
+  ``compensated`` (the combined slot with ``entry_gap_mm = 0``, :mod:`genevakit.entry_gap`);
+- each without and with the anti-backlash brake (:mod:`genevakit.dynamics.anti_backlash`,
+  the recommended torque: the kinematic minimum plus its margin);
+- over a range of clearances e (default 0.01 .. 0.2 mm);
+- at J = 1 kg m^2 and at the drawn wheel's J (of that clearance's wheel);
+
+and, at the design's own clearance, the entry spike against the wheel's position at release
+within the locking play (:mod:`genevakit.locking_play`) for entry gaps 0, e/4 and e/2, the
+play swept both ways to beyond the drawn wheel's play. Everything else comes from the design
+file (contact, friction, speed). :func:`engagement_study` returns the two tables as pandas
+DataFrames; ``genevakit engagement FILE`` writes them (CSV, Markdown, a plot).
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from .errors import ParameterError
+from .geneva import Geneva
+
+#: Clearances of the default sweep. [mm]
+CLEARANCES_MM = (0.01, 0.02, 0.05, 0.1, 0.2)
+#: The slots of the sweep: name -> (motion program kind, entry gap as a fraction of e/2).
+SLOTS = {"classic": ("classic", 1.0), "combined": ("combined", 1.0),
+         "compensated": ("combined", 0.0)}
+#: Entry gaps of the play sweep, as fractions of e/2.
+PLAY_GAPS = (0.0, 0.5, 1.0)
+#: Release positions of the play sweep, as multiples of the largest of the drawn play and
+#: the release angle that moves the pin by e/2 at the mouth.
+PLAY_STEPS = (-1.0, -0.75, -0.5, -0.25, 0.0, 0.25, 0.5, 0.75, 1.0)
+#: The wheel inertias of the study: a fixed 1 kg m^2 and the drawn wheel's.
+INERTIAS = ("1 kg m^2", "drawn")
+
+
+@dataclass(frozen=True, repr=False)
+class EngagementStudy:
+    """The study's tables (pandas DataFrames, units in the column names)."""
+
+    clearance: Any  #: one row per (J, slot, brake, clearance)
+    play: Any  #: one row per (J, entry gap, release angle)
+    locking_play_deg: float  #: the drawn wheel's play +-theta_p [deg]
+    design_clearance_mm: float
+
+    def __repr__(self) -> str:
+        return (f"EngagementStudy({len(self.clearance)} clearance runs, {len(self.play)} play "
+                f"runs; drawn play +-{self.locking_play_deg:.4g} deg)")
+
+    def markdown(self) -> str:
+        """The README's tables: eps_a and eps_c per slot and clearance, and eps_a vs play."""
+        lines: list[str] = []
+        df = self.clearance
+        for j in INERTIAS:
+            lines += [f"Entry spike eps_a / reversal spike eps_c [deg/s^2], J = {j}"
+                      + (" (the drawn wheel of each clearance)" if j == "drawn" else "") + ":",
+                      ""]
+            es = sorted(df["clearance_mm"].unique())
+            lines.append("| slot | brake | " + " | ".join(f"e = {e:g} mm" for e in es) + " |")
+            lines.append("|---|---|" + "---|" * len(es))
+            for slot in SLOTS:
+                for brake in (False, True):
+                    sel = df[(df.inertia == j) & (df.slot == slot) & (df.brake == brake)]
+                    cells = []
+                    for e in es:
+                        row = sel[sel.clearance_mm == e]
+                        cells.append("" if row.empty else
+                                     f"{row.eps_a_deg_s2.iloc[0]:.0f} / "
+                                     f"{row.eps_c_deg_s2.iloc[0]:.0f}")
+                    label = "anti-backlash" if brake else "none"
+                    lines.append(f"| {slot} | {label} | " + " | ".join(cells) + " |")
+            lines.append("")
+        pl = self.play
+        for j in INERTIAS:
+            lines += [f"Entry spike eps_a [deg/s^2] vs the wheel's position at release "
+                      f"(e = {self.design_clearance_mm:g} mm, J = {j}; the drawn play is "
+                      f"+-{self.locking_play_deg:.4f} deg; negative: turned back, the pin "
+                      f"pressed towards its flank):", ""]
+            sel = pl[pl.inertia == j]
+            angles = sorted(sel["release_angle_deg"].unique())
+            offsets = [sel[sel.release_angle_deg == a].pin_offset_at_mouth_mm.iloc[0]
+                       for a in angles]
+            lines.append("| entry gap | " + " | ".join(f"{a:+.4f} deg ({o:+.3f} mm)"
+                                                      for a, o in zip(angles, offsets,
+                                                                      strict=True)) + " |")
+            lines.append("|---|" + "---|" * len(angles))
+            for g0 in sorted(sel["entry_gap_mm"].unique()):
+                row = sel[sel.entry_gap_mm == g0].sort_values("release_angle_deg")
+                lines.append(f"| {g0:g} mm | " + " | ".join(f"{v:.0f}" for v in
+                                                           row.eps_a_deg_s2) + " |")
+            lines.append("")
+        return "\n".join(lines)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"clearance": self.clearance.to_dict(orient="records"),
+                "play": self.play.to_dict(orient="records"),
+                "locking_play_deg": self.locking_play_deg,
+                "design_clearance_mm": self.design_clearance_mm}
+
+
+def _record(res: Any, **keys: Any) -> dict[str, Any]:
+    mt = res.metrics
+    return {**keys, "eps_a_deg_s2": mt.eps_a_deg_s2, "eps_c_deg_s2": mt.eps_c_deg_s2,
+            "eps_b_deg_s2": mt.eps_b_deg_s2, "eps_d_deg_s2": mt.eps_d_deg_s2,
+            "entry_impact_speed_mm_s": mt.entry_impact_speed_m_s * 1e3,
+            "reversal_impact_speed_mm_s": mt.reversal_impact_speed_m_s * 1e3,
+            "first_contact_deg": mt.first_contact_deg,
+            "flank_switch_deg": mt.flank_switch_deg,
+            "nominal_peak_accel_deg_s2": mt.nominal_peak_accel_deg_s2,
+            "peak_contact_force_N": mt.peak_contact_force_N,
+            "input_energy_J": float(res.work_drive[-1]),
+            "wheel_inertia_kg_m2": res.setup["wheel_inertia_kg_m2"]}
+
+
+def _inertia(g: Geneva, kind: str, which: str) -> dict[str, Any]:
+    if which == "drawn":
+        return {"wheel_inertia_kg_m2": g.wheel_inertia(kind).value_kg_m2}
+    return {"wheel_inertia_kg_m2": 1.0}
+
+
+def _brake(g: Geneva, kind: str, inertia: dict[str, Any], margin: float) -> float:
+    from .dynamics.anti_backlash import kinematic_brake
+
+    params = g.dynamics_parameters.replace(**inertia)
+    total = inertia["wheel_inertia_kg_m2"] + params.load_inertia_kg_m2
+    return (1.0 + margin) * kinematic_brake(g.program(kind), params, total).torque_N_m
+
+
+def engagement_study(geneva: Geneva, clearances_mm: Sequence[float] = CLEARANCES_MM, *,
+                     margin: float = 0.1,
+                     progress: Callable[[float], None] | None = None) -> EngagementStudy:
+    """Run the study for ``geneva`` (see the module). ``margin``: of the anti-backlash brake
+    over its kinematic minimum."""
+    import pandas as pd
+
+    from .dynamics.anti_backlash import validate_margin
+
+    margin = validate_margin(margin)
+    es = [float(e) for e in clearances_mm]
+    if not es or any(not (math.isfinite(e) and e > 0.0) for e in es):
+        raise ParameterError("clearances_mm", clearances_mm, "clearances > 0 mm")
+    base = geneva.replace(**{"dynamics.brake_torque_N_m": 0.0,
+                             "dynamics.release_angle_deg": 0.0})
+    total = len(es) * len(SLOTS) * 2 * len(INERTIAS) + len(PLAY_GAPS) * len(PLAY_STEPS) \
+        * len(INERTIAS)
+    done = 0
+
+    def tick() -> None:
+        nonlocal done
+        done += 1
+        if progress is not None:
+            progress(done / total)
+
+    rows: list[dict[str, Any]] = []
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # plausibility notes are in each result
+        for e in es:
+            ge = base.replace(clearance_mm=e)
+            for slot, (kind, frac) in SLOTS.items():
+                g = ge.replace(entry_gap_mm=frac * 0.5 * e)
+                for which in INERTIAS:
+                    inertia = _inertia(g, kind, which)
+                    for brake in (False, True):
+                        torque = _brake(g, kind, inertia, margin) if brake else 0.0
+                        res = g.simulate(kind, brake_torque_N_m=torque, **inertia)
+                        rows.append(_record(res, inertia=which, slot=slot, brake=brake,
+                                            clearance_mm=e, brake_torque_N_m=torque))
+                        tick()
+        # the play sweep at the design's clearance
+        e = base.design.clearance_mm
+        play = base.locking_play("combined")
+        rho_e = base.design.entry_radius_mm
+        reach = max(play.angle_rad, 0.5 * e / rho_e) if e > 0.0 else play.angle_rad
+        prow: list[dict[str, Any]] = []
+        for frac in PLAY_GAPS:
+            g = base.replace(entry_gap_mm=frac * 0.5 * e)
+            for which in INERTIAS:
+                inertia = _inertia(g, "combined", which)
+                for step in PLAY_STEPS:
+                    theta = step * reach
+                    res = g.simulate("combined", release_angle_deg=math.degrees(theta),
+                                     **inertia)
+                    prow.append(_record(res, inertia=which, entry_gap_mm=frac * 0.5 * e,
+                                        release_angle_deg=math.degrees(theta),
+                                        pin_offset_at_mouth_mm=rho_e * theta))
+                    tick()
+    return EngagementStudy(pd.DataFrame(rows), pd.DataFrame(prow), play.angle_deg, e)
+
+
+def plot_study(study: EngagementStudy) -> Any:
+    """eps_a and eps_c vs clearance (per slot, brake dashed), and eps_a vs release angle."""
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(13, 8.5))
+    axes = fig.subplots(2, 3)
+    df = study.clearance
+    colours = {"classic": "tab:red", "combined": "tab:blue", "compensated": "tab:green"}
+    for row, j in enumerate(INERTIAS):
+        sel = df[df.inertia == j]
+        for col, (metric, title) in enumerate((("eps_a_deg_s2", "entry spike |eps_a|"),
+                                                ("eps_c_deg_s2", "reversal spike |eps_c|"))):
+            ax = axes[row, col]
+            for slot, colour in colours.items():
+                for brake, style in ((False, "-"), (True, "--")):
+                    s = sel[(sel.slot == slot) & (sel.brake == brake)].sort_values(
+                        "clearance_mm")
+                    ax.plot(s.clearance_mm, np.abs(s[metric]), style, color=colour,
+                            marker="o", ms=3,
+                            label=f"{slot}{' + brake' if brake else ''}")
+            ax.set_xscale("log")
+            ax.set_xlabel("clearance e [mm]")
+            ax.set_ylabel("[deg/s^2]")
+            ax.set_title(f"{title}, J = {j}")
+            ax.grid(True, alpha=0.3)
+        ax = axes[row, 2]
+        pl = study.play[study.play.inertia == j]
+        for g0 in sorted(pl.entry_gap_mm.unique()):
+            s = pl[pl.entry_gap_mm == g0].sort_values("release_angle_deg")
+            ax.plot(s.pin_offset_at_mouth_mm, s.eps_a_deg_s2, marker="o", ms=3,
+                    label=f"entry gap {g0:g} mm")
+        lateral = study.locking_play_deg * math.pi / 180.0 * (
+            float(pl.pin_offset_at_mouth_mm.abs().max())
+            / max(math.radians(float(pl.release_angle_deg.abs().max())), 1e-300))
+        for x in (-lateral, lateral):
+            ax.axvline(x, color="grey", lw=0.8, ls=":")
+        ax.set_xlabel("pin offset at the mouth from the wheel's release angle [mm]")
+        ax.set_ylabel("eps_a [deg/s^2]")
+        ax.set_title(f"entry spike vs locking play (e = {study.design_clearance_mm:g} mm)")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7)
+    axes[0, 0].legend(fontsize=7)
+    fig.tight_layout()
+    return fig
