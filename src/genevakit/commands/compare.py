@@ -13,7 +13,14 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from .simulate import add_run_arguments, load_case, run_one, undefined_metrics_exit
+from .simulate import (
+    add_run_arguments,
+    anti_backlash_margin,
+    load_case,
+    run_anti_backlash,
+    run_one,
+    undefined_metrics_exit,
+)
 
 #: The paper's Table 2 (MSC Adams, deg/s^2): classic ("traditional") and new (combined).
 PAPER_TABLE2 = {
@@ -95,6 +102,7 @@ def run(args: argparse.Namespace) -> int:
     from ..io import design_stamp, output_dir_arg, output_set, save_figure, write_json
 
     output_dir_arg(args.out)
+    margin = anti_backlash_margin(args)
     g = load_case(args)
     params = g.dynamics_parameters
     results = {}
@@ -131,6 +139,9 @@ def run(args: argparse.Namespace) -> int:
         write_json(out / f"{stem}_compare.json", data)
         if not args.no_plots:
             save_figure(plots.plot_comparison(results), out / f"{stem}_compare.png", dpi=120)
+        if margin is not None:
+            for kind in ("classic", "combined"):
+                run_anti_backlash(g, kind, args.law, margin, out / f"{stem}_{kind}")
     for f in out.written:
         print(f"wrote {f}")
     return max(undefined_metrics_exit(r, "compare", k, design=g.design)

@@ -34,6 +34,41 @@ def add_run_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--law", choices=("solved", "given"), default="solved",
                         help="combined contour from the solved synthesis (default) or from the "
                              "file's [synthesis] coefficients")
+    parser.add_argument("--anti-backlash", nargs="?", const="0.1", default=None,
+                        metavar="MARGIN",
+                        help="also compute the anti-backlash brake torque (margin over the "
+                             "kinematic minimum, default 0.1), run with it and report")
+
+
+def anti_backlash_margin(args: argparse.Namespace) -> float | None:
+    """The ``--anti-backlash`` margin (None: not asked for); ParameterError if not a number."""
+    value = getattr(args, "anti_backlash", None)
+    if value is None:
+        return None
+    from ..dynamics.anti_backlash import validate_margin
+    from ..errors import ParameterError
+
+    try:
+        margin = float(value)
+    except ValueError:
+        raise ParameterError("--anti-backlash", value,
+                             "a margin over the kinematic minimum, e.g. 0.1 for 10 %") from None
+    return validate_margin(margin, "--anti-backlash")
+
+
+def run_anti_backlash(g: Any, kind: str, law: str, margin: float, base: Any) -> Any:
+    """Anti-backlash torque of ``kind`` (:mod:`genevakit.dynamics.anti_backlash`): prints its
+    summary, writes ``{base}_anti_backlash.json`` and the braked run's CSV; returns it."""
+    from ..dynamics.anti_backlash import anti_backlash
+    from ..io import write_csv, write_json
+
+    ab = anti_backlash(g, kind, margin, law if kind == "combined" else "solved")
+    print(ab.summary())
+    write_json(f"{base}_anti_backlash.json", ab.to_dict())
+    braked = g.simulate(kind, law if kind == "combined" else "solved", warn=False,
+                        brake_torque_N_m=ab.recommended_torque_N_m)
+    write_csv(f"{base}_braked_dynamics.csv", braked.to_columns(), fmt="%.15g")
+    return ab
 
 
 def load_case(args: argparse.Namespace) -> Any:
@@ -104,6 +139,7 @@ def run(args: argparse.Namespace) -> int:
     from ..io import design_stamp, output_dir_arg, output_set, save_figure, write_csv, write_json
 
     output_dir_arg(args.out)
+    margin = anti_backlash_margin(args)
     g = load_case(args)
     params = g.dynamics_parameters
     res, msgs = run_one(g, args.design, args.law)
@@ -126,6 +162,8 @@ def run(args: argparse.Namespace) -> int:
         if not args.no_plots:
             save_figure(plots.plot_acceleration(res), f"{base}_accel.png", dpi=120)
             save_figure(plots.plot_contact_force(res), f"{base}_force.png", dpi=120)
+        if margin is not None:
+            run_anti_backlash(g, args.design, args.law, margin, base)
     for f in out.written:
         print(f"wrote {f}")
     return undefined_metrics_exit(res, "simulate", design=d)

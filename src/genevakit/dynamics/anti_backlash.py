@@ -1,0 +1,499 @@
+r"""Anti-backlash brake: the constant resisting torque that keeps the pin on one flank.
+
+Without a brake the pin drives the +y (driving) flank while the wheel accelerates
+(:math:`\alpha < 0`) and must change to the -y (braking) flank after :math:`\alpha = 0`, when
+the wheel decelerates: it crosses the clearance e in free flight and strikes, the reversal
+impact (``eps_c`` of the Table 2 metrics, :mod:`.metrics`). A constant torque :math:`T_b`
+opposing the wheel's rotation
+(:attr:`~genevakit.dynamics.parameters.DynamicsParameters.brake_torque_N_m`) keeps the
+contact force on the driving flank as long as the torque the wheel needs to follow its program
+never falls below zero:
+
+.. math:: (J + J_L)\,\ddot\beta + T_0 + c_v\,\dot\beta + T_b \ge 0
+          \quad\Rightarrow\quad
+          T_{b,\min} = \max_{\ddot\beta < 0}\bigl[(J + J_L)\,|\beta''|\,\omega_1^2
+          - T_0 - c_v\,\beta'\omega_1\bigr]
+
+(the equation of motion of :mod:`.model` with the contact torque >= 0; :math:`\beta' =
+d\beta/d\alpha`, :math:`\ddot\beta = \beta''\omega_1^2` at constant crank speed; the load's
+own resisting torque :math:`T_0` and viscous torque :math:`c_v\omega_2` already brake the
+wheel). That is the *kinematic* minimum, from the motion program alone. The *recommended*
+torque adds a margin (default 10 %) for what the kinematics leaves out: the vibration left
+from the entry impact (the contact force oscillates about its mean), the pin's friction on the
+flank, the wheel's departure from its program (on a combined slot the +y flank flares at the
+exit, so a braked wheel rides it and lags) and the uncertainty of J and of the load. The
+*simulated* minimum is the smallest :math:`T_b` for which a simulated index motion has no
+contact on the braking flank at all: its penetration, searched between the solver steps on the
+dense output, stays below zero over the whole run (bisection to ~1 %).
+
+Cost, by virtual work: the crank supplies :math:`T_b\,\beta'` more torque
+(:math:`T_b\,\omega_2 = M\,\omega_1`) and :math:`T_b` times the wheel's rotation
+(:math:`2\beta_0` per index) more energy, all of it turned into heat by the brake.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import asdict, dataclass, field
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from scipy.integrate import trapezoid
+from scipy.optimize import minimize_scalar
+
+from ..errors import ParameterError
+from ..units import MM_PER_M
+from . import model as m
+from .contact import step
+
+if TYPE_CHECKING:
+    from ..geneva import Geneva
+    from ..program import MotionProgram
+    from .parameters import DynamicsParameters
+    from .result import DynamicsResult
+
+#: Default margin over the kinematic minimum (fraction). [-]
+DEFAULT_MARGIN = 0.1
+#: Relative width to which the simulated minimum is bracketed by bisection. [-]
+BISECTION_TOLERANCE = 0.01
+#: Offset on either side of the end of the last contact at which the acceleration is taken,
+#: as a fraction of the engagement time (well inside the steps there, ~1e-4 deg of crank). [-]
+RELEASE_OFFSET = 1e-6
+#: Crank angles of the program grid on which the kinematic extreme is sought before the
+#: bounded refinement (the deceleration peak is smooth: one grid interval brackets it).
+GRID_POINTS = 4001
+
+
+# --- kinematics ---------------------------------------------------------------------------
+@dataclass(frozen=True)
+class KinematicBrake:
+    """The kinematic minimum brake torque of a motion program."""
+
+    torque_N_m: float  #: T_b,min of the module docstring [N m]
+    crank_angle_deg: float  #: where it is needed [deg]
+    peak_deceleration_rad_s2: float  #: |beta''| omega1^2 there [rad/s^2]
+    max_speed_ratio: float  #: max beta' = max omega2 / omega1 over the engagement [-]
+
+
+def _resisting(params: DynamicsParameters, omega2: np.ndarray) -> np.ndarray:
+    """The load's own resisting torque at wheel speeds omega2 [rad/s] (as model.rhs: T0
+    smoothed by STEP around standstill, plus viscous). [N m]"""
+    w = params.resisting_speed_rad_s
+    om = np.asarray(omega2, dtype=float)
+    out = params.viscous_torque_N_m_s * om
+    if params.resisting_torque_N_m > 0.0:
+        out = out + params.resisting_torque_N_m * np.array(
+            [step(float(x), -w, -1.0, w, 1.0) for x in om.ravel()]).reshape(om.shape)
+    return out
+
+
+def kinematic_brake(program: MotionProgram, params: DynamicsParameters,
+                    total_inertia_kg_m2: float) -> KinematicBrake:
+    """Kinematic minimum brake torque (module docstring) of ``program`` with total inertia
+    ``total_inertia_kg_m2`` [kg m^2] and the load's resisting torques of ``params``.
+
+    The maximum over the deceleration (beta'' < 0) is found on a grid of the engagement and
+    refined by a bounded scalar search in the grid intervals around the best point (or at
+    the end of the engagement, where the classic law's deceleration is largest for z <= 4).
+    """
+    d = program.design
+    w1 = d.omega1
+
+    def need(alpha: np.ndarray) -> np.ndarray:
+        der = program.derivatives(alpha)
+        value = total_inertia_kg_m2 * -der[2] * w1**2 - _resisting(params, der[1] * w1)
+        return np.where(der[2] < 0.0, value, -np.inf)
+
+    grid = np.linspace(-d.alpha0, d.alpha0, GRID_POINTS)
+    values = need(grid)
+    j = int(np.argmax(values))
+    lo, hi = grid[max(j - 1, 0)], grid[min(j + 1, grid.size - 1)]
+    best_alpha, best = float(grid[j]), float(values[j])
+    if hi > lo and math.isfinite(best):
+        opt = minimize_scalar(lambda a: -float(need(np.array([a]))[0]), bounds=(lo, hi),
+                              method="bounded", options={"xatol": 1e-10})
+        if -opt.fun > best:
+            best_alpha, best = float(opt.x), float(-opt.fun)
+    if not math.isfinite(best):  # the program never decelerates
+        best = 0.0
+    eps = float(-program.derivatives(np.array([best_alpha]))[2, 0]) * w1**2
+    return KinematicBrake(torque_N_m=max(best, 0.0), crank_angle_deg=math.degrees(best_alpha),
+                          peak_deceleration_rad_s2=eps,
+                          max_speed_ratio=float(np.max(program.derivatives(grid)[1])))
+
+
+def kinetostatic_crank_torque(program: MotionProgram, params: DynamicsParameters,
+                              total_inertia_kg_m2: float, brake_torque_N_m: float,
+                              alpha: np.ndarray) -> np.ndarray:
+    r"""Crank torque of a rigid, clearance-free drive by virtual work,
+    :math:`M = \bigl[(J + J_L)\beta''\omega_1^2 + T_0 + c_v\beta'\omega_1 + T_b\bigr]\beta'`,
+    at crank angles ``alpha`` [rad]. [N m]"""
+    der = program.derivatives(np.asarray(alpha, dtype=float))
+    w1 = program.design.omega1
+    res = _resisting(params, der[1] * w1)
+    return (total_inertia_kg_m2 * der[2] * w1**2 + res + brake_torque_N_m) * der[1]
+
+
+# --- one simulated run --------------------------------------------------------------------
+def braking_flank_penetration_m(res: DynamicsResult) -> float:
+    """Largest penetration of the pin into the braking (-y) flank over the whole run [m]
+    (< 0: the smallest gap; > 0: a contact).
+
+    At every solver step from the dense output, and between steps in every step that ends
+    within reach of the flank: within half the clearance, or within twice the distance the
+    gap's rate at its ends would cover in the step. There the maximum is searched on the
+    equation of motion (grid and golden section, :meth:`.dense.DenseOutput.step_extreme`).
+    A sampled contact on that flank counts as well.
+    """
+    dense = res.dense
+    if dense is None:
+        raise ParameterError("result", "a run without dense output",
+                             "a run of genevakit.dynamics.simulate (it has dense output)")
+    t = res.t
+    gap = dense.channel(t, m.D_DNEG)
+    rate = np.abs(dense.channel(t, m.D_RNEG))
+    best = float(gap.max())
+    if np.any(res.flank < 0):
+        best = max(best, float(res.penetration[res.flank < 0].max()))
+    h = np.diff(t)
+    reach = np.maximum(0.5 * res.design.e, 2.0 * h * np.maximum(rate[:-1], rate[1:]))
+    ends = np.maximum(gap[:-1], gap[1:])
+    inside = ends > 0.5 * m.FAR  # at least one end inside the slot
+    for k in np.flatnonzero(inside & (ends + reach > 0.0)) + 1:
+        _, v = dense.step_extreme(int(k), m.D_DNEG, 1.0)
+        best = max(best, v)
+    return best
+
+
+def _channel_samples(res: DynamicsResult, channel: int) -> np.ndarray:
+    assert res.dense is not None  # runs of simulate() have it (checked by the caller)
+    return res.dense.channel(res.t, channel)
+
+
+@dataclass(frozen=True, repr=False)
+class BrakeRun:
+    """Figures of one simulated index motion with a given brake torque (deg, deg/s^2, SI)."""
+
+    brake_torque_N_m: float
+    eps_a_deg_s2: float  #: entry spike
+    eps_b_deg_s2: float  #: exit
+    eps_c_deg_s2: float  #: reversal spike (nan: no flank switch)
+    eps_d_deg_s2: float  #: smooth peak (nan: the run never settles onto its program)
+    exit_jump_deg_s2: float  #: Table 2's: eps2 at the last sample in contact
+    entry_impact_speed_m_s: float
+    reversal_impact_speed_m_s: float  #: nan: no flank switch
+    impact_count: int
+    braking_flank_contacts: int  #: contact onsets on the -y flank
+    braking_flank_penetration_mm: float  #: largest over the run (< 0: smallest gap)
+    input_energy_J: float  #: work of the crank through the pin over the index
+    brake_work_J: float  #: work of the brake (the part of the resisting work that is its)
+    wheel_rotation_deg: float  #: beta at the end less beta at the start
+    peak_crank_torque_N_m: float  #: max drive power / omega1 (impacts included)
+    crank_torque_at_max_speed_N_m: float  #: drive power / omega1 at alpha = 0 (max beta')
+    last_contact_deg: float  #: crank angle where the pin lets go of the wheel
+    exit_wheel_angle_error_deg: float  #: beta - beta_program when the pin leaves
+    exit_wheel_speed_rad_s: float  #: wheel speed when the pin leaves (program: 0)
+    accel_before_release_deg_s2: float  #: eps2 just before the last contact ends
+    accel_after_release_deg_s2: float  #: eps2 just after: the resisting torques alone
+    rest_wheel_angle_error_deg: float  #: where the brake stops the wheel after the pin left
+    max_tracking_error_deg: float  #: largest |beta - beta_program|
+
+    def __repr__(self) -> str:
+        return (f"BrakeRun(T = {self.brake_torque_N_m:.4g} N m: eps_c "
+                f"{self.eps_c_deg_s2:.4g} deg/s^2, {self.braking_flank_contacts} braking-flank "
+                f"contacts, {self.input_energy_J:.4g} J per index)")
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+def brake_run(res: DynamicsResult) -> BrakeRun:
+    """The figures of one simulated run (:class:`BrakeRun`)."""
+    mt = res.metrics
+    prm = res.params
+    d = res.design
+    rot = float(res.beta[-1] - res.beta[0])
+    # the brake's share of the resisting work: (T0 + T_b) int STEP(omega2) omega2 dt is the
+    # constant part, c_v int omega2^2 dt the viscous one (trapezoid over the steps; 0 if c_v = 0)
+    viscous = prm.viscous_torque_N_m_s * float(trapezoid(res.omega2**2, res.t)) \
+        if prm.viscous_torque_N_m_s > 0.0 else 0.0
+    total = prm.total_resisting_torque_N_m
+    brake = prm.brake_torque_N_m / total * (float(res.work_resisting[-1]) - viscous) \
+        if total > 0.0 else 0.0
+    crank = _channel_samples(res, m.D_PDRIVE) / d.omega1
+    dense = res.dense
+    assert dense is not None
+    peak = dense.window_extreme(dense.accel_screen(), crank * d.omega1, res.eps2,
+                                float(res.t[0]), float(res.t[-1]), m.D_PDRIVE, False)
+    t_mid = d.alpha0 / d.omega1  # alpha = 0
+    # release: the acceleration on both sides of the end of the last contact (dense output;
+    # a contact that lasts until the pin leaves the slot ends with the run: then the
+    # resisting torques alone after it, as model.rhs without contact)
+    t_rel = math.radians(mt.last_contact_deg + math.degrees(d.alpha0)) / d.omega1
+    dt = RELEASE_OFFSET * float(res.t[-1])
+    w_end = float(res.omega2[-1])
+    free = -float(_resisting(prm.replace(resisting_torque_N_m=total), np.array(w_end))) \
+        / res.inertia
+    before = dense.channel_at(t_rel - dt, m.D_EPS) if math.isfinite(t_rel) else math.nan
+    after = dense.channel_at(t_rel + dt, m.D_EPS) if t_rel + dt < res.t[-1] else free
+    # after the pin has left, the constant resisting torque stops the wheel within
+    # omega^2 J / (2 T) (the viscous part neglected: an upper bound on the travel)
+    rest = float(res.beta[-1] - res.beta_nominal[-1])
+    if total > 0.0:
+        rest += math.copysign(w_end**2 * res.inertia / (2.0 * total), w_end)
+    else:
+        rest = math.nan  # it coasts: only the locking disc stops it
+    return BrakeRun(
+        brake_torque_N_m=prm.brake_torque_N_m,
+        eps_a_deg_s2=mt.eps_a_deg_s2, eps_b_deg_s2=mt.eps_b_deg_s2,
+        eps_c_deg_s2=mt.eps_c_deg_s2, eps_d_deg_s2=mt.eps_d_deg_s2,
+        exit_jump_deg_s2=mt.exit_jump_deg_s2,
+        entry_impact_speed_m_s=mt.entry_impact_speed_m_s,
+        reversal_impact_speed_m_s=mt.reversal_impact_speed_m_s,
+        impact_count=mt.impact_count,
+        braking_flank_contacts=sum(1 for i in mt.impacts if i.flank < 0),
+        braking_flank_penetration_mm=braking_flank_penetration_m(res) * MM_PER_M,
+        input_energy_J=float(res.work_drive[-1]),
+        brake_work_J=brake,
+        wheel_rotation_deg=math.degrees(rot),
+        peak_crank_torque_N_m=peak / d.omega1,
+        crank_torque_at_max_speed_N_m=dense.channel_at(t_mid, m.D_PDRIVE) / d.omega1,
+        last_contact_deg=mt.last_contact_deg,
+        exit_wheel_angle_error_deg=math.degrees(float(res.beta[-1] - res.beta_nominal[-1])),
+        exit_wheel_speed_rad_s=w_end,
+        accel_before_release_deg_s2=math.degrees(before),
+        accel_after_release_deg_s2=math.degrees(after),
+        rest_wheel_angle_error_deg=math.degrees(rest),
+        max_tracking_error_deg=mt.max_tracking_error_deg,
+    )
+
+
+def has_braking_contact(res: DynamicsResult) -> bool:
+    """True if the pin touches the braking (-y) flank anywhere in the run."""
+    return braking_flank_penetration_m(res) > 0.0
+
+
+# --- the search ---------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Bracket:
+    """The simulated minimum: the switch from contact to no contact lies in (lo, hi]."""
+
+    with_contact_N_m: float  #: largest torque tried that still gives a braking contact
+    without_contact_N_m: float  #: smallest torque tried that gives none
+    runs: int  #: simulations of the search
+
+
+def simulated_minimum(run: Callable[[float], DynamicsResult], start_N_m: float,
+                      rel_tol: float = BISECTION_TOLERANCE, max_runs: int = 40) -> Bracket:
+    """Smallest brake torque with no braking-flank contact, by bisection on simulated runs.
+
+    ``run(T)`` simulates with brake torque T [N m]; ``start_N_m`` (> 0) is a first guess
+    (the kinematic minimum). The bracket is grown from it (x 2 up, / 2 down; 0 gives the
+    brake-free run) until it holds the switch, then halved until its width is below
+    ``rel_tol`` of its upper end. Assumes one switch (more brake never brings the contact
+    back); the bracket is what was simulated, whatever lies between.
+    """
+    if not start_N_m > 0.0:
+        raise ParameterError("start_N_m", start_N_m, "a positive first guess [N m]")
+    runs = 0
+
+    def contact(torque: float) -> bool:
+        nonlocal runs
+        runs += 1
+        return has_braking_contact(run(torque))
+
+    hi = start_N_m
+    while contact(hi):
+        if runs >= max_runs:
+            raise ParameterError("brake_torque_N_m", hi,
+                                 f"a torque that stops the braking-flank contact: none up to "
+                                 f"{hi:.4g} N m in {runs} runs")
+        hi *= 2.0
+    lo = 0.5 * hi
+    while lo > 1e-3 * start_N_m and not contact(lo):
+        hi, lo = lo, 0.5 * lo
+    if lo <= 1e-3 * start_N_m:
+        lo = 0.0
+        if not contact(0.0):
+            return Bracket(0.0, 0.0, runs)  # no braking contact even without a brake
+    while hi - lo > rel_tol * hi and runs < max_runs:
+        mid = 0.5 * (lo + hi)
+        if contact(mid):
+            lo = mid
+        else:
+            hi = mid
+    return Bracket(lo, hi, runs)
+
+
+@dataclass(frozen=True, repr=False)
+class AntiBacklash:
+    """Anti-backlash torque of one slot kind: kinematic, recommended and simulated minimum,
+    and the runs without and with the recommended torque (SI, deg, deg/s^2)."""
+
+    kind: str
+    total_inertia_kg_m2: float  #: J + J_load of the runs
+    margin: float  #: fraction added to the kinematic minimum [-]
+    kinematic: KinematicBrake
+    recommended_torque_N_m: float  #: (1 + margin) x the kinematic minimum
+    bracket: Bracket  #: the simulated minimum
+    without: BrakeRun  #: the run without brake (the design's own resisting torques only)
+    braked: BrakeRun  #: the confirmation run at the recommended torque
+    kinetostatic_extra_peak_crank_torque_N_m: float  #: max M(T_b) - max M(0), rigid drive
+    brake_crank_torque_N_m: float  #: T_b max beta': the brake's crank torque at max speed
+    notes: tuple[str, ...] = field(default=())
+
+    @property
+    def kinematic_torque_N_m(self) -> float:
+        return self.kinematic.torque_N_m
+
+    @property
+    def simulated_minimum_N_m(self) -> float:
+        """Upper end of the bracket: the smallest torque simulated without a braking contact."""
+        return self.bracket.without_contact_N_m
+
+    @property
+    def confirmed(self) -> bool:
+        """True if the run at the recommended torque has no braking-flank contact."""
+        return (self.braked.braking_flank_penetration_mm <= 0.0
+                and self.braked.braking_flank_contacts == 0)
+
+    @property
+    def extra_input_energy_J(self) -> float:
+        return self.braked.input_energy_J - self.without.input_energy_J
+
+    @property
+    def extra_peak_crank_torque_N_m(self) -> float:
+        return self.braked.peak_crank_torque_N_m - self.without.peak_crank_torque_N_m
+
+    @property
+    def extra_crank_torque_at_max_speed_N_m(self) -> float:
+        return self.braked.crank_torque_at_max_speed_N_m \
+            - self.without.crank_torque_at_max_speed_N_m
+
+    def __repr__(self) -> str:
+        return (f"AntiBacklash({self.kind}: kinematic {self.kinematic_torque_N_m:.4g}, "
+                f"recommended {self.recommended_torque_N_m:.4g}, simulated minimum "
+                f"{self.simulated_minimum_N_m:.4g} N m; eps_c {self.without.eps_c_deg_s2:.4g}"
+                f" -> {self.braked.eps_c_deg_s2:.4g} deg/s^2)")
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "kind": self.kind, "total_inertia_kg_m2": self.total_inertia_kg_m2,
+            "margin": self.margin,
+            "kinematic_torque_N_m": self.kinematic_torque_N_m,
+            "kinematic_crank_angle_deg": self.kinematic.crank_angle_deg,
+            "peak_deceleration_rad_s2": self.kinematic.peak_deceleration_rad_s2,
+            "max_speed_ratio": self.kinematic.max_speed_ratio,
+            "recommended_torque_N_m": self.recommended_torque_N_m,
+            "simulated_minimum_N_m": self.simulated_minimum_N_m,
+            "simulated_bracket_N_m": [self.bracket.with_contact_N_m,
+                                      self.bracket.without_contact_N_m],
+            "bisection_runs": self.bracket.runs,
+            "confirmed": self.confirmed,
+            "extra_input_energy_J": self.extra_input_energy_J,
+            "extra_peak_crank_torque_N_m": self.extra_peak_crank_torque_N_m,
+            "extra_crank_torque_at_max_speed_N_m": self.extra_crank_torque_at_max_speed_N_m,
+            "kinetostatic_extra_peak_crank_torque_N_m":
+                self.kinetostatic_extra_peak_crank_torque_N_m,
+            "brake_crank_torque_N_m": self.brake_crank_torque_N_m,
+            "without": self.without.to_dict(), "braked": self.braked.to_dict(),
+            "notes": list(self.notes),
+        }
+
+    def to_frame(self) -> Any:
+        """The two runs as a pandas DataFrame, one row each ("without", "braked")."""
+        import pandas as pd
+
+        return pd.DataFrame([self.without.to_dict(), self.braked.to_dict()],
+                            index=["without", "braked"])
+
+    def summary(self) -> str:
+        """A few lines for the terminal."""
+        w, b = self.without, self.braked
+        ok = "no braking-flank contact" if self.confirmed else \
+            "STILL a braking-flank contact"
+        lines = [
+            f"anti-backlash brake, {self.kind} slot (J + J_load = "
+            f"{self.total_inertia_kg_m2:.4g} kg m^2):",
+            f"  kinematic minimum {self.kinematic_torque_N_m:.4g} N m (|eps2| "
+            f"{math.degrees(self.kinematic.peak_deceleration_rad_s2):.1f} deg/s^2 at alpha = "
+            f"{self.kinematic.crank_angle_deg:.2f} deg); recommended (+{100 * self.margin:g} %)"
+            f" {self.recommended_torque_N_m:.4g} N m; simulated minimum "
+            f"{self.simulated_minimum_N_m:.4g} N m (contact at "
+            f"{self.bracket.with_contact_N_m:.4g}, {self.bracket.runs} runs)",
+            f"  at {b.brake_torque_N_m:.4g} N m: {ok} (closest gap "
+            f"{-b.braking_flank_penetration_mm:.4g} mm); eps_c {w.eps_c_deg_s2:.1f} -> "
+            f"{b.eps_c_deg_s2:.1f} deg/s^2, reversal impact "
+            f"{1e3 * w.reversal_impact_speed_m_s:.3g} mm/s -> "
+            f"{1e3 * b.reversal_impact_speed_m_s:.3g} mm/s",
+            f"  eps_a {w.eps_a_deg_s2:.1f} -> {b.eps_a_deg_s2:.1f}, eps_b {w.eps_b_deg_s2:.1f}"
+            f" -> {b.eps_b_deg_s2:.1f}, eps_d {w.eps_d_deg_s2:.1f} -> {b.eps_d_deg_s2:.1f}, "
+            f"exit jump {w.exit_jump_deg_s2:.1f} -> {b.exit_jump_deg_s2:.1f} deg/s^2",
+            f"  cost: input energy {w.input_energy_J:.4g} -> {b.input_energy_J:.4g} J per index"
+            f" (brake work {b.brake_work_J:.4g} J = T x {b.wheel_rotation_deg:.4g} deg); peak "
+            f"crank torque {w.peak_crank_torque_N_m:.4g} -> {b.peak_crank_torque_N_m:.4g} N m; "
+            f"at alpha = 0 +{self.extra_crank_torque_at_max_speed_N_m:.4g} N m (T_b max beta' "
+            f"= {self.brake_crank_torque_N_m:.4g}; rigid drive: peak "
+            f"+{self.kinetostatic_extra_peak_crank_torque_N_m:.4g} N m)",
+            f"  exit: last contact ends at {w.last_contact_deg:.2f} -> "
+            f"{b.last_contact_deg:.2f} deg, eps2 there {w.accel_before_release_deg_s2:.1f} -> "
+            f"{b.accel_before_release_deg_s2:.1f} deg/s^2, after {w.accel_after_release_deg_s2:.1f}"
+            f" -> {b.accel_after_release_deg_s2:.1f}; wheel {w.exit_wheel_angle_error_deg:+.4f} ->"
+            f" {b.exit_wheel_angle_error_deg:+.4f} deg off its program at "
+            f"{w.exit_wheel_speed_rad_s:.3g} -> {b.exit_wheel_speed_rad_s:.3g} rad/s (braked to "
+            f"rest at {b.rest_wheel_angle_error_deg:+.4f} deg); largest lag "
+            f"{w.max_tracking_error_deg:.3f} -> {b.max_tracking_error_deg:.3f} deg",
+        ]
+        lines += [f"  note: {n}" for n in self.notes]
+        return "\n".join(lines)
+
+
+def validate_margin(margin: Any, name: str = "margin") -> float:
+    """``margin`` as a float, or ParameterError (``name`` in its message) unless in [0, 10]."""
+    if isinstance(margin, bool) or not isinstance(margin, int | float) \
+            or not math.isfinite(margin) or not 0.0 <= margin <= 10.0:
+        raise ParameterError(name, margin,
+                             "a fraction over the kinematic minimum in [0, 10] (0.1 = 10 %)")
+    return float(margin)
+
+
+def anti_backlash(geneva: Geneva, kind: str = "combined", margin: float = DEFAULT_MARGIN,
+                  law: str = "solved", rel_tol: float = BISECTION_TOLERANCE) -> AntiBacklash:
+    """The anti-backlash torque of ``geneva``'s ``kind`` slot, confirmed by simulation.
+
+    ``margin``: fraction added to the kinematic minimum for the recommended torque (default
+    0.1; what it covers: module docstring). ``rel_tol``: relative width of the simulated
+    minimum's bracket. Any brake torque of the design's ``[dynamics]`` table is replaced.
+    """
+    margin = validate_margin(margin)
+    if not (isinstance(rel_tol, float) and 1e-4 <= rel_tol <= 0.5):
+        raise ParameterError("rel_tol", rel_tol, "a fraction in [1e-4, 0.5]")
+    params = geneva.dynamics_parameters.replace(brake_torque_N_m=0.0)
+    program = geneva.program(kind, law)
+    total = geneva.wheel_inertia(kind, params).value_kg_m2 + params.load_inertia_kg_m2
+
+    def run(torque: float) -> DynamicsResult:
+        return geneva.simulate(kind, law, warn=False, brake_torque_N_m=float(torque))
+
+    kin = kinematic_brake(program, params, total)
+    recommended = (1.0 + margin) * kin.torque_N_m
+    notes = []
+    if kin.torque_N_m <= 0.0:
+        notes.append("the load's own resisting torque already exceeds the inertia torque of "
+                     "the deceleration: no brake needed by the kinematics")
+    bracket = simulated_minimum(run, kin.torque_N_m if kin.torque_N_m > 0 else 1e-3 * total,
+                                rel_tol)
+    without = brake_run(run(0.0))
+    braked = brake_run(run(recommended))
+    grid = np.linspace(-geneva.design.alpha0, geneva.design.alpha0, GRID_POINTS)
+    m0 = kinetostatic_crank_torque(program, params, total, 0.0, grid)
+    m1 = kinetostatic_crank_torque(program, params, total, recommended, grid)
+    if recommended < bracket.without_contact_N_m:
+        notes.append(f"the recommended torque is below the simulated minimum "
+                     f"({bracket.without_contact_N_m:.4g} N m): raise the margin")
+    return AntiBacklash(
+        kind=kind, total_inertia_kg_m2=total, margin=margin, kinematic=kin,
+        recommended_torque_N_m=recommended, bracket=bracket, without=without, braked=braked,
+        kinetostatic_extra_peak_crank_torque_N_m=float(m1.max() - m0.max()),
+        brake_crank_torque_N_m=recommended * kin.max_speed_ratio, notes=tuple(notes))
