@@ -94,8 +94,7 @@ def kinematic_brake(program: MotionProgram, params: DynamicsParameters,
     ``total_inertia_kg_m2`` [kg m^2] and the load's resisting torques of ``params``.
 
     The maximum over the deceleration (beta'' < 0) is found on a grid of the engagement and
-    refined by a bounded scalar search in the grid intervals around the best point (or at
-    the end of the engagement, where the classic law's deceleration is largest for z <= 4).
+    refined by a bounded scalar search in the grid intervals around the best point.
     """
     d = program.design
     w1 = d.omega1

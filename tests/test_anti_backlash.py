@@ -1,0 +1,229 @@
+"""Anti-backlash brake (issue 10, deliverable 4): kinematic, recommended and simulated minimum
+torque, the confirmation run and its cost, the CLI option."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from genevakit import Geneva
+from genevakit.cli import main
+from genevakit.dynamics import model as m
+from genevakit.dynamics.anti_backlash import (
+    anti_backlash,
+    braking_flank_penetration_m,
+    has_braking_contact,
+    kinematic_brake,
+    kinetostatic_crank_torque,
+)
+from genevakit.errors import ParameterError
+
+EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
+PACKINGHOUSE = EXAMPLES / "paper_packinghouse.toml"
+STANDARD = EXAMPLES / "paper_standard.toml"
+
+
+def classic_peak_deceleration(lam: float, alpha0: float) -> tuple[float, float]:
+    """(alpha*, max |beta''|) over the deceleration 0 < alpha <= alpha0 of the classic law,
+    independently of genevakit: beta = atan(lam sin a / (1 - lam cos a)) differentiated by
+    SymPy, beta''' = 0 solved at 30 digits (the extreme is interior for every z >= 3)."""
+    a, lm = sp.symbols("a lam", positive=True)
+    beta = sp.atan(lm * sp.sin(a) / (1 - lm * sp.cos(a)))
+    b2 = sp.simplify(sp.diff(beta, a, 2))
+    # the closed form the issue quotes, as a check of the differentiation itself
+    quoted = -lm * (1 - lm**2) * sp.sin(a) / (1 - 2 * lm * sp.cos(a) + lm**2) ** 2
+    assert sp.simplify(b2 - quoted) == 0
+    b3 = sp.diff(b2, a).subs(lm, sp.Float(lam, 30))
+    root = sp.nsolve(b3, a, 0.5, prec=30)
+    assert 0 < root < alpha0
+    return float(root), float(abs(b2.subs({lm: lam, a: root})))
+
+
+@pytest.mark.parametrize("path", [PACKINGHOUSE, STANDARD])
+def test_kinematic_minimum_classic_closed_form(path: Path) -> None:
+    """Classic slot, no load torques: T_min = J max|beta''| omega1^2 at beta''' = 0, against
+    the SymPy extreme (rtol 1e-8: the bounded search's xatol 1e-10 rad on a smooth peak)."""
+    g = Geneva.from_file(path)
+    d = g.design
+    alpha_star, peak = classic_peak_deceleration(d.b / d.a, d.alpha0)
+    kin = kinematic_brake(g.program("classic"), g.dynamics_parameters, 1.0)
+    assert kin.peak_deceleration_rad_s2 == pytest.approx(peak * d.omega1**2, rel=1e-8)
+    assert kin.torque_N_m == pytest.approx(peak * d.omega1**2, rel=1e-8)
+    assert math.radians(kin.crank_angle_deg) == pytest.approx(alpha_star, abs=1e-5)
+    # and it scales with the total inertia
+    kin2 = kinematic_brake(g.program("classic"), g.dynamics_parameters, 2.5)
+    assert kin2.torque_N_m == pytest.approx(2.5 * kin.torque_N_m, rel=1e-9)
+
+
+def test_kinematic_minimum_less_the_load_torques() -> None:
+    """With a load resisting torque T0 and a viscous one c_v omega2, the need is
+    J |beta''| omega1^2 - T0 - c_v beta' omega1, maximised: against a brute-force grid of the
+    SymPy closed form (1e-6 rad spacing near the peak: rtol 1e-6)."""
+    g = Geneva.from_file(STANDARD)
+    d = g.design
+    t0, cv, j = 0.4, 0.3, 1.2
+    prm = g.dynamics_parameters.replace(resisting_torque_N_m=t0, viscous_torque_N_m_s=cv)
+    kin = kinematic_brake(g.program("classic"), prm, j)
+    a, lm = sp.symbols("a lam")
+    beta = sp.atan(lm * sp.sin(a) / (1 - lm * sp.cos(a)))
+    f1 = sp.lambdify(a, sp.diff(beta, a).subs(lm, d.b / d.a), "numpy")
+    f2 = sp.lambdify(a, sp.diff(beta, a, 2).subs(lm, d.b / d.a), "numpy")
+    al = np.linspace(0.0, d.alpha0, 200001)
+    need = j * -f2(al) * d.omega1**2 - t0 - cv * f1(al) * d.omega1
+    assert kin.torque_N_m == pytest.approx(need.max(), rel=1e-6)
+    assert kin.torque_N_m < kinematic_brake(g.program("classic"), g.dynamics_parameters,
+                                            j).torque_N_m
+
+
+CASES = [(PACKINGHOUSE, None, "combined"), (PACKINGHOUSE, None, "classic"),
+         (STANDARD, 1.0, "combined"), (STANDARD, 1.0, "classic")]
+
+
+def _geneva(path: Path, inertia: float | None) -> Geneva:
+    g = Geneva.from_file(path)
+    return g if inertia is None else g.replace(**{"dynamics.wheel_inertia_kg_m2": inertia})
+
+
+@pytest.mark.parametrize(("path", "inertia", "kind"), CASES)
+def test_brake_removes_the_reversal_impact(path: Path, inertia: float | None,
+                                           kind: str) -> None:
+    """Torques >= the recommended one leave the braking flank untouched over the whole run;
+    0.8 x the kinematic minimum does not; the bisection's bracket holds the switch."""
+    g = _geneva(path, inertia)
+    ab = anti_backlash(g, kind)
+    assert ab.confirmed
+    assert ab.recommended_torque_N_m == pytest.approx(1.1 * ab.kinematic_torque_N_m)
+    # without a brake: the reversal impact (the thing to remove)
+    assert ab.without.braking_flank_contacts >= 1
+    assert ab.without.eps_c_deg_s2 < 0.0 and ab.without.reversal_impact_speed_m_s > 0.0
+    # with it: no flank switch, no reversal metric
+    assert math.isnan(ab.braked.eps_c_deg_s2) and ab.braked.braking_flank_contacts == 0
+
+    def run(torque: float):  # noqa: ANN202
+        return g.simulate(kind, warn=False, brake_torque_N_m=torque)
+
+    for factor in (1.0, 1.5, 3.0):
+        assert not has_braking_contact(run(factor * ab.recommended_torque_N_m))
+    assert has_braking_contact(run(0.8 * ab.kinematic_torque_N_m))
+    lo, hi = ab.bracket.with_contact_N_m, ab.bracket.without_contact_N_m
+    assert has_braking_contact(run(lo)) and not has_braking_contact(run(hi))
+    assert hi - lo <= 0.01 * hi
+    assert ab.recommended_torque_N_m >= hi
+
+
+def test_penetration_search_does_not_miss_between_steps() -> None:
+    """The braking-flank penetration of a run is not below a brute-force search of the dense
+    output (60 instants per step), at the two ends of the bracket, where it is nearest zero."""
+    g = Geneva.from_file(PACKINGHOUSE)
+    ab = anti_backlash(g, "classic")
+    for torque in (ab.bracket.with_contact_N_m, ab.bracket.without_contact_N_m,
+                   0.95 * ab.bracket.with_contact_N_m):
+        res = g.simulate("classic", warn=False, brake_torque_N_m=torque)
+        assert res.dense is not None
+        th = np.linspace(0.0, 1.0, 61)
+        times = (res.t[:-1, None] + th[None, :] * np.diff(res.t)[:, None]).ravel()
+        brute = float(res.dense.channel(times, m.D_DNEG).max())
+        assert braking_flank_penetration_m(res) >= brute - 1e-12
+
+
+@pytest.mark.parametrize("kind", ["combined", "classic"])
+def test_brake_work_is_torque_times_rotation(kind: str) -> None:
+    """The brake's work (the solver's resisting-work quadrature) equals T x the wheel's
+    rotation over the run (~2 beta0), to the integration tolerance (the STEP smoothing below
+    1e-3 rad/s changes it by < 1e-6 relative here); also with a load torque, whose share is
+    split off."""
+    g = Geneva.from_file(PACKINGHOUSE)
+    ab = anti_backlash(g, kind)
+    b = ab.braked
+    rot = math.radians(b.wheel_rotation_deg)
+    assert b.brake_work_J == pytest.approx(b.brake_torque_N_m * rot, rel=1e-5)
+    assert rot == pytest.approx(2.0 * g.design.beta0, abs=math.radians(0.6))
+    assert ab.without.brake_work_J == 0.0
+    # the crank pays at least the brake's work, plus the friction of the harder contact
+    assert ab.extra_input_energy_J > b.brake_work_J
+    h = g.replace(**{"dynamics.resisting_torque_N_m": 0.5})
+    ab2 = anti_backlash(h, kind)
+    b2 = ab2.braked
+    assert b2.brake_work_J == pytest.approx(
+        b2.brake_torque_N_m * math.radians(b2.wheel_rotation_deg), rel=1e-5)
+    # the load's torque already brakes: less brake needed, by T0 (the need is linear in it)
+    assert ab2.kinematic_torque_N_m == pytest.approx(ab.kinematic_torque_N_m - 0.5, rel=1e-6)
+
+
+def test_extra_crank_torque_by_virtual_work_in_the_stiff_limit() -> None:
+    """Crank torque = drive power / omega1 of the simulation against the rigid drive by
+    virtual work, M = [(J + J_L) beta'' omega1^2 + T_b] beta', and the brake's share T_b beta',
+    classic slot, e = 0.01 mm, a roller pin (no sliding friction, which virtual work of the
+    wheel alone leaves out), J = 1 kg m^2. Tolerance 2 %: the entry vibration left below the
+    10 % settling threshold (observed <= 1.1 %)."""
+    g = Geneva.from_file(STANDARD).replace(clearance_mm=0.01, **{
+        "dynamics.wheel_inertia_kg_m2": 1.0, "dynamics.roller_pin": True})
+    d = g.design
+    prm = g.dynamics_parameters
+    kin = kinematic_brake(g.program("classic"), prm, 1.0)
+    torque = 1.1 * kin.torque_N_m
+    r0 = g.simulate("classic", warn=False)
+    r1 = g.simulate("classic", warn=False, brake_torque_N_m=torque)
+    assert r0.dense is not None and r1.dense is not None
+    al = np.radians([-40.0, -30.0, -20.0, -10.0, 45.0, 55.0, 62.0])
+    tt = (al + d.alpha0) / d.omega1
+    c0 = r0.dense.channel(tt, m.D_PDRIVE) / d.omega1
+    c1 = r1.dense.channel(tt, m.D_PDRIVE) / d.omega1
+    rigid = kinetostatic_crank_torque(g.program("classic"), prm, 1.0, torque, al)
+    speed_ratio = g.program("classic").derivatives(al)[1]
+    np.testing.assert_allclose(c1, rigid, rtol=0.02)
+    np.testing.assert_allclose(c1 - c0, torque * speed_ratio, rtol=0.02)
+    # at alpha = 0 (beta'' = 0, max beta') the braked crank torque is the brake's alone
+    ab = anti_backlash(g, "classic")
+    assert ab.braked.crank_torque_at_max_speed_N_m == pytest.approx(
+        ab.brake_crank_torque_N_m, rel=0.02)
+
+
+def test_result_object() -> None:
+    g = Geneva.from_file(PACKINGHOUSE)
+    ab = anti_backlash(g, "combined", margin=0.25)
+    assert ab.recommended_torque_N_m == pytest.approx(1.25 * ab.kinematic_torque_N_m)
+    assert "\n" not in repr(ab) and "AntiBacklash(combined" in repr(ab)
+    d = ab.to_dict()
+    json.dumps(d)
+    assert d["confirmed"] and d["simulated_bracket_N_m"][1] == ab.simulated_minimum_N_m
+    frame = ab.to_frame()
+    assert list(frame.index) == ["without", "braked"]
+    assert frame.loc["braked", "brake_torque_N_m"] == ab.recommended_torque_N_m
+    for bad in (-0.1, float("nan"), "0.1", True, 11.0):
+        with pytest.raises(ParameterError, match="margin"):
+            anti_backlash(g, "combined", margin=bad)  # type: ignore[arg-type]
+
+
+def test_cli_simulate_and_compare(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "sim"
+    assert main(["simulate", str(PACKINGHOUSE), "--out", str(out), "--no-plots",
+                 "--anti-backlash"]) == 0
+    text = capsys.readouterr().out
+    assert "anti-backlash brake, combined slot" in text
+    data = json.loads((out / "paper_packinghouse_combined_anti_backlash.json").read_text())
+    assert data["confirmed"] and data["margin"] == 0.1
+    assert (out / "paper_packinghouse_combined_braked_dynamics.csv").is_file()
+    out2 = tmp_path / "cmp"
+    assert main(["compare", str(PACKINGHOUSE), "--out", str(out2), "--no-plots",
+                 "--anti-backlash", "0.2"]) == 0
+    for kind in ("classic", "combined"):
+        d = json.loads((out2 / f"paper_packinghouse_{kind}_anti_backlash.json").read_text())
+        assert d["margin"] == 0.2 and d["recommended_torque_N_m"] == pytest.approx(
+            1.2 * d["kinematic_torque_N_m"])
+
+
+@pytest.mark.parametrize("margin", ["-0.5", "abc", "20"])
+def test_cli_bad_margin(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                        margin: str) -> None:
+    out = tmp_path / "bad"
+    assert main(["simulate", str(PACKINGHOUSE), "--out", str(out), "--no-plots",
+                 f"--anti-backlash={margin}"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "--anti-backlash" in err
+    assert not out.exists()
