@@ -165,11 +165,6 @@ def braking_flank_penetration_m(res: DynamicsResult) -> float:
     return best
 
 
-def _channel_samples(res: DynamicsResult, channel: int) -> np.ndarray:
-    assert res.dense is not None  # runs of simulate() have it (checked by the caller)
-    return res.dense.channel(res.t, channel)
-
-
 @dataclass(frozen=True, repr=False)
 class BrakeRun:
     """Figures of one simulated index motion with a given brake torque (deg, deg/s^2, SI)."""
@@ -209,6 +204,10 @@ class BrakeRun:
 
 def brake_run(res: DynamicsResult) -> BrakeRun:
     """The figures of one simulated run (:class:`BrakeRun`)."""
+    dense = res.dense
+    if dense is None:
+        raise ParameterError("result", "a run without dense output",
+                             "a run of genevakit.dynamics.simulate (it has dense output)")
     mt = res.metrics
     prm = res.params
     d = res.design
@@ -220,10 +219,8 @@ def brake_run(res: DynamicsResult) -> BrakeRun:
     total = prm.total_resisting_torque_N_m
     brake = prm.brake_torque_N_m / total * (float(res.work_resisting[-1]) - viscous) \
         if total > 0.0 else 0.0
-    crank = _channel_samples(res, m.D_PDRIVE) / d.omega1
-    dense = res.dense
-    assert dense is not None
-    peak = dense.window_extreme(dense.accel_screen(), crank * d.omega1, res.eps2,
+    power = dense.channel(res.t, m.D_PDRIVE)  # crank torque = drive power / omega1
+    peak = dense.window_extreme(dense.accel_screen(), power, res.eps2,
                                 float(res.t[0]), float(res.t[-1]), m.D_PDRIVE, False)
     t_mid = d.alpha0 / d.omega1  # alpha = 0
     # release: the acceleration on both sides of the end of the last contact (dense output;
