@@ -78,6 +78,12 @@ def test_kinematic_minimum_less_the_load_torques() -> None:
     assert kin.torque_N_m == pytest.approx(need.max(), rel=1e-6)
     assert kin.torque_N_m < kinematic_brake(g.program("classic"), g.dynamics_parameters,
                                             j).torque_N_m
+    # a load torque above the classic law's deceleration at the exit (where omega2 -> 0 and
+    # the model smooths every constant torque, the brake's too): the peak stays interior
+    big = g.dynamics_parameters.replace(resisting_torque_N_m=2.0)
+    need2 = j * -f2(al) * d.omega1**2 - 2.0
+    assert kinematic_brake(g.program("classic"), big, j).torque_N_m == pytest.approx(
+        need2.max(), rel=1e-6)
 
 
 CASES = [(PACKINGHOUSE, None, "combined"), (PACKINGHOUSE, None, "classic"),

@@ -101,7 +101,11 @@ def kinematic_brake(program: MotionProgram, params: DynamicsParameters,
 
     def need(alpha: np.ndarray) -> np.ndarray:
         der = program.derivatives(alpha)
-        value = total_inertia_kg_m2 * -der[2] * w1**2 - _resisting(params, der[1] * w1)
+        # the load's torque unsmoothed: the brake shares its STEP around standstill (model.rhs),
+        # so within that band (|omega2| < resisting_speed_rad_s) no constant torque holds the
+        # pin, and the band is left out for both alike
+        value = total_inertia_kg_m2 * -der[2] * w1**2 - params.resisting_torque_N_m \
+            - params.viscous_torque_N_m_s * der[1] * w1
         return np.where(der[2] < 0.0, value, -np.inf)
 
     grid = np.linspace(-d.alpha0, d.alpha0, GRID_POINTS)
