@@ -20,6 +20,7 @@ from genevakit.dynamics.anti_backlash import (
     has_braking_contact,
     kinematic_brake,
     kinetostatic_crank_torque,
+    state_at,
 )
 from genevakit.errors import ParameterError
 
@@ -233,3 +234,25 @@ def test_cli_bad_margin(tmp_path: Path, capsys: pytest.CaptureFixture[str],
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "--anti-backlash" in err
     assert not out.exists()
+
+
+def test_state_between_steps() -> None:
+    """state_at: the samples at the steps; between them its beta is the integral of its omega
+    (central difference over 2e-4 of the step: 1e-6 relative) and agrees with a run at tolerance
+    1e-10 (to 1e-8 rad, the default tolerance's state error)."""
+    g = Geneva.from_file(PACKINGHOUSE)
+    res = g.simulate("combined", warn=False, brake_torque_N_m=4.0)
+    tight = g.simulate("combined", warn=False, brake_torque_N_m=4.0, tolerance=1e-10)
+    assert res.dense is not None and tight.dense is not None
+    for k in (1, 100, len(res.t) - 1):
+        assert state_at(res.dense, float(res.t[k])) == pytest.approx(
+            (res.beta[k], res.omega2[k]), rel=1e-12, abs=1e-15)
+    for k in (50, 200, 400):
+        tm = 0.5 * (res.t[k - 1] + res.t[k])
+        dt = 1e-4 * (res.t[k] - res.t[k - 1])
+        b0, w0 = state_at(res.dense, tm)
+        slope = (state_at(res.dense, tm + dt)[0] - state_at(res.dense, tm - dt)[0]) / (2 * dt)
+        assert slope == pytest.approx(w0, rel=1e-6, abs=1e-9)
+        bt, wt = state_at(tight.dense, tm)
+        assert b0 == pytest.approx(bt, abs=1e-8)
+        assert w0 == pytest.approx(wt, abs=1e-5)

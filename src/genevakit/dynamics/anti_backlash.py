@@ -50,6 +50,7 @@ from .contact import step
 if TYPE_CHECKING:
     from ..geneva import Geneva
     from ..program import MotionProgram
+    from .dense import DenseOutput
     from .parameters import DynamicsParameters
     from .result import DynamicsResult
 
@@ -190,8 +191,10 @@ class BrakeRun:
     peak_crank_torque_N_m: float  #: max drive power / omega1 (impacts included)
     crank_torque_at_max_speed_N_m: float  #: drive power / omega1 at alpha = 0 (max beta')
     last_contact_deg: float  #: crank angle where the pin lets go of the wheel
-    exit_wheel_angle_error_deg: float  #: beta - beta_program when the pin leaves
-    exit_wheel_speed_rad_s: float  #: wheel speed when the pin leaves (program: 0)
+    exit_wheel_angle_error_deg: float  #: beta - beta_program when the pin lets go
+    exit_wheel_speed_rad_s: float  #: wheel speed when the pin lets go (program: 0)
+    mouth_accel_deg_s2: float  #: eps2 when the pin passes the mouth (alpha = +alpha0)
+    mouth_wheel_speed_rad_s: float  #: wheel speed then
     accel_before_release_deg_s2: float  #: eps2 just before the last contact ends
     accel_after_release_deg_s2: float  #: eps2 just after: the resisting torques alone
     rest_wheel_angle_error_deg: float  #: where the brake stops the wheel after the pin left
@@ -206,8 +209,22 @@ class BrakeRun:
         return asdict(self)
 
 
-def brake_run(res: DynamicsResult) -> BrakeRun:
-    """The figures of one simulated run (:class:`BrakeRun`)."""
+def state_at(dense: DenseOutput, time: float) -> tuple[float, float]:
+    """(beta [rad], omega2 [rad/s]) at ``time`` [s] on the continuous extension (the formula
+    of :mod:`.dense`)."""
+    t = dense.t
+    k = min(max(int(np.searchsorted(t, time, side="right")), 1), len(t) - 1)
+    h = t[k] - t[k - 1]
+    th = min(1.0, max(0.0, (time - t[k - 1]) / h)) if h > 0.0 else 1.0
+    y0 = dense.y[k - 1, :m.N_DYNAMIC]
+    y1 = dense.y[k, :m.N_DYNAMIC]
+    c = dense.coefficients[k]
+    y = y0 + th * ((y1 - y0) + (1.0 - th) * (c[0] + th * (c[1] + (1.0 - th) * c[2])))
+    return float(y[m.Y_BETA]), float(y[m.Y_OMEGA])
+
+
+def brake_run(res: DynamicsResult, program: MotionProgram) -> BrakeRun:
+    """The figures of one simulated run of ``program`` (:class:`BrakeRun`)."""
     dense = res.dense
     if dense is None:
         raise ParameterError("result", "a run without dense output",
@@ -227,23 +244,29 @@ def brake_run(res: DynamicsResult) -> BrakeRun:
     peak = dense.window_extreme(dense.accel_screen(), power, res.eps2,
                                 float(res.t[0]), float(res.t[-1]), m.D_PDRIVE, False)
     t_mid = d.alpha0 / d.omega1  # alpha = 0
-    # release: the acceleration on both sides of the end of the last contact (dense output;
-    # a contact that lasts until the pin leaves the slot ends with the run: then the
-    # resisting torques alone after it, as model.rhs without contact)
+    # release: where the last contact ends (the pin lets go of the wheel), the state and the
+    # acceleration on both sides of it (dense output; a contact that lasts to the end of the
+    # run: the resisting torques alone after it, as model.rhs without contact)
     t_rel = math.radians(mt.last_contact_deg + math.degrees(d.alpha0)) / d.omega1
+    if not math.isfinite(t_rel):
+        t_rel = float(res.t[-1])
+    t_rel = min(t_rel, float(res.t[-1]))
+    beta_rel, w_rel = state_at(dense, t_rel)
     dt = RELEASE_OFFSET * float(res.t[-1])
-    w_end = float(res.omega2[-1])
-    free = -float(_resisting(prm.replace(resisting_torque_N_m=total), np.array(w_end))) \
+    free = -float(_resisting(prm.replace(resisting_torque_N_m=total), np.array(w_rel))) \
         / res.inertia
-    before = dense.channel_at(t_rel - dt, m.D_EPS) if math.isfinite(t_rel) else math.nan
+    before = dense.channel_at(t_rel - dt, m.D_EPS)
     after = dense.channel_at(t_rel + dt, m.D_EPS) if t_rel + dt < res.t[-1] else free
-    # after the pin has left, the constant resisting torque stops the wheel within
+    beta_prog = float(program.at_time(np.array([t_rel])).beta[0])
+    # after the pin has let go, the constant resisting torque stops the wheel within
     # omega^2 J / (2 T) (the viscous part neglected: an upper bound on the travel)
-    rest = float(res.beta[-1] - res.beta_nominal[-1])
+    rest = beta_rel - beta_prog
     if total > 0.0:
-        rest += math.copysign(w_end**2 * res.inertia / (2.0 * total), w_end)
+        rest += math.copysign(w_rel**2 * res.inertia / (2.0 * total), w_rel)
     else:
         rest = math.nan  # it coasts: only the locking disc stops it
+    t_mouth = 2.0 * d.alpha0 / d.omega1  # alpha = +alpha0: the pin at the mouth
+    _, w_mouth = state_at(dense, min(t_mouth, float(res.t[-1])))
     return BrakeRun(
         brake_torque_N_m=prm.brake_torque_N_m,
         eps_a_deg_s2=mt.eps_a_deg_s2, eps_b_deg_s2=mt.eps_b_deg_s2,
@@ -260,8 +283,11 @@ def brake_run(res: DynamicsResult) -> BrakeRun:
         peak_crank_torque_N_m=peak / d.omega1,
         crank_torque_at_max_speed_N_m=dense.channel_at(t_mid, m.D_PDRIVE) / d.omega1,
         last_contact_deg=mt.last_contact_deg,
-        exit_wheel_angle_error_deg=math.degrees(float(res.beta[-1] - res.beta_nominal[-1])),
-        exit_wheel_speed_rad_s=w_end,
+        exit_wheel_angle_error_deg=math.degrees(beta_rel - beta_prog),
+        exit_wheel_speed_rad_s=w_rel,
+        mouth_accel_deg_s2=math.degrees(dense.channel_at(min(t_mouth, float(res.t[-1])),
+                                                         m.D_EPS)),
+        mouth_wheel_speed_rad_s=w_mouth,
         accel_before_release_deg_s2=math.degrees(before),
         accel_after_release_deg_s2=math.degrees(after),
         rest_wheel_angle_error_deg=math.degrees(rest),
@@ -436,7 +462,10 @@ class AntiBacklash:
             f"at alpha = 0 +{self.extra_crank_torque_at_max_speed_N_m:.4g} N m (T_b max beta' "
             f"= {self.brake_crank_torque_N_m:.4g}; rigid drive: peak "
             f"+{self.kinetostatic_extra_peak_crank_torque_N_m:.4g} N m)",
-            f"  exit: last contact ends at {w.last_contact_deg:.2f} -> "
+            f"  exit: at the mouth eps2 {w.mouth_accel_deg_s2:.1f} -> "
+            f"{b.mouth_accel_deg_s2:.1f} deg/s^2, wheel speed {w.mouth_wheel_speed_rad_s:.3g} -> "
+            f"{b.mouth_wheel_speed_rad_s:.3g} rad/s; last contact ends at "
+            f"{w.last_contact_deg:.2f} -> "
             f"{b.last_contact_deg:.2f} deg, eps2 there {w.accel_before_release_deg_s2:.1f} -> "
             f"{b.accel_before_release_deg_s2:.1f} deg/s^2, after {w.accel_after_release_deg_s2:.1f}"
             f" -> {b.accel_after_release_deg_s2:.1f}; wheel {w.exit_wheel_angle_error_deg:+.4f} ->"
@@ -484,8 +513,8 @@ def anti_backlash(geneva: Geneva, kind: str = "combined", margin: float = DEFAUL
                      "the deceleration: no brake needed by the kinematics")
     bracket = simulated_minimum(run, kin.torque_N_m if kin.torque_N_m > 0 else 1e-3 * total,
                                 rel_tol)
-    without = brake_run(run(0.0))
-    braked = brake_run(run(recommended))
+    without = brake_run(run(0.0), program)
+    braked = brake_run(run(recommended), program)
     grid = np.linspace(-geneva.design.alpha0, geneva.design.alpha0, GRID_POINTS)
     m0 = kinetostatic_crank_torque(program, params, total, 0.0, grid)
     m1 = kinetostatic_crank_torque(program, params, total, recommended, grid)
