@@ -5,14 +5,20 @@ from __future__ import annotations
 
 import json
 import math
+import os
+import warnings
 from pathlib import Path
 
 import numpy as np
 import pytest
 import sympy as sp
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
 
 from genevakit import Geneva
 from genevakit.cli import main
+from genevakit.commands.simulate import check_simulatable, untrustworthy
+from genevakit.design import GenevaDesign
 from genevakit.dynamics import model as m
 from genevakit.dynamics.anti_backlash import (
     anti_backlash,
@@ -22,7 +28,10 @@ from genevakit.dynamics.anti_backlash import (
     kinetostatic_crank_torque,
     state_at,
 )
-from genevakit.errors import ParameterError
+from genevakit.dynamics.parameters import GenevaWarning
+from genevakit.errors import GenevaError, ParameterError
+
+from strategies import designs
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 PACKINGHOUSE = EXAMPLES / "paper_packinghouse.toml"
@@ -135,7 +144,7 @@ def test_penetration_search_does_not_miss_between_steps() -> None:
         th = np.linspace(0.0, 1.0, 61)
         times = (res.t[:-1, None] + th[None, :] * np.diff(res.t)[:, None]).ravel()
         brute = float(res.dense.channel(times, m.D_DNEG).max())
-        assert braking_flank_penetration_m(res) >= brute - 1e-12
+        assert braking_flank_penetration_m(res, 0.0) >= brute - 1e-12
 
 
 @pytest.mark.parametrize("kind", ["combined", "classic"])
@@ -256,3 +265,39 @@ def test_state_between_steps() -> None:
         bt, wt = state_at(tight.dense, tm)
         assert b0 == pytest.approx(bt, abs=1e-8)
         assert w0 == pytest.approx(wt, abs=1e-5)
+
+
+@settings(max_examples=int(os.environ.get("BRAKE_EXAMPLES", "20")), deadline=None,
+          derandomize=True, database=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@given(designs(), st.sampled_from(["classic", "combined"]))
+def test_bracket_and_more_brake_over_the_design_space(design: GenevaDesign,
+                                                      kind: str) -> None:
+    """Over valid designs (tests/strategies.py, e > 0, every crank speed): the bracket's ends
+    are on either side of the switch, and more brake (2x, 4x its upper end) never brings the
+    braking-flank contact back -- the assumption the bisection rests on; a run at the
+    recommended torque that is not confirmed says so in a note."""
+    assume(design.e > 0.0)
+    g = Geneva.from_design(design, dynamics={"wheel_inertia_model": "disc",
+                                             "tolerance": 1e-5})
+    try:
+        check_simulatable(g, kind)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", GenevaWarning)
+            res = g.simulate(kind)
+            assume(not untrustworthy(res, g.design))
+            ab = anti_backlash(g, kind)
+    except GenevaError:
+        assume(False)
+        return
+
+    def contact(torque: float) -> bool:
+        return has_braking_contact(g.simulate(kind, warn=False, brake_torque_N_m=torque))
+
+    lo, hi = ab.bracket.with_contact_N_m, ab.bracket.without_contact_N_m
+    if hi > 0.0:
+        assert contact(lo) and not contact(hi)
+        for factor in (2.0, 4.0):
+            assert not contact(factor * hi), (factor, hi)
+    if not ab.confirmed:
+        assert any("still touches" in n for n in ab.notes)

@@ -61,6 +61,9 @@ BISECTION_TOLERANCE = 0.01
 #: Offset on either side of the end of the last contact at which the acceleration is taken,
 #: as a fraction of the engagement time (well inside the steps there, ~1e-4 deg of crank). [-]
 RELEASE_OFFSET = 1e-6
+#: A note when the wheel's top speed is below this many times the resisting torque's STEP
+#: band (resisting_speed_rad_s): the brake then fades over a good part of the motion. [-]
+SLOW_BAND_FACTOR = 20.0
 #: Crank angles of the program grid on which the kinematic extreme is sought before the
 #: bounded refinement (the deceleration peak is smooth: one grid interval brackets it).
 GRID_POINTS = 4001
@@ -140,9 +143,18 @@ def kinetostatic_crank_torque(program: MotionProgram, params: DynamicsParameters
 
 
 # --- one simulated run --------------------------------------------------------------------
-def braking_flank_penetration_m(res: DynamicsResult) -> float:
-    """Largest penetration of the pin into the braking (-y) flank over the whole run [m]
-    (< 0: the smallest gap; > 0: a contact).
+def braking_flank_penetration_m(res: DynamicsResult,
+                                min_speed_rad_s: float | None = None) -> float:
+    """Largest penetration of the pin into the braking (-y) flank over the run [m]
+    (< 0: the smallest gap; > 0: a contact), while the wheel turns at least at
+    ``min_speed_rad_s`` [rad/s] (default the parameters' ``resisting_speed_rad_s``; 0: the
+    whole run).
+
+    Below that speed the model fades every constant resisting torque, the brake's too, to
+    zero (STEP around standstill, :mod:`.model`), where a real brake would hold: no torque
+    keeps the pin on its flank there (a slow crank, or the wheel coming to rest at the exit),
+    so those instants are left out here and such contacts counted apart
+    (:attr:`BrakeRun.slow_braking_contacts`).
 
     At every solver step from the dense output, and between steps in every step that ends
     within reach of the flank: within half the clearance, or within twice the distance the
@@ -154,17 +166,21 @@ def braking_flank_penetration_m(res: DynamicsResult) -> float:
     if dense is None:
         raise ParameterError("result", "a run without dense output",
                              "a run of genevakit.dynamics.simulate (it has dense output)")
+    floor = res.params.resisting_speed_rad_s if min_speed_rad_s is None else min_speed_rad_s
     t = res.t
+    moving = np.abs(res.omega2) >= floor
     gap = dense.channel(t, m.D_DNEG)
     rate = np.abs(dense.channel(t, m.D_RNEG))
-    best = float(gap.max())
-    if np.any(res.flank < 0):
-        best = max(best, float(res.penetration[res.flank < 0].max()))
+    best = float(gap[moving].max()) if moving.any() else m.FAR
+    touching = (res.flank < 0) & moving
+    if np.any(touching):
+        best = max(best, float(res.penetration[touching].max()))
     h = np.diff(t)
     reach = np.maximum(0.5 * res.design.e, 2.0 * h * np.maximum(rate[:-1], rate[1:]))
     ends = np.maximum(gap[:-1], gap[1:])
     inside = ends > 0.5 * m.FAR  # at least one end inside the slot
-    for k in np.flatnonzero(inside & (ends + reach > 0.0)) + 1:
+    near = inside & (ends + reach > 0.0) & (moving[:-1] | moving[1:])
+    for k in np.flatnonzero(near) + 1:
         _, v = dense.step_extreme(int(k), m.D_DNEG, 1.0)
         best = max(best, v)
     return best
@@ -183,7 +199,8 @@ class BrakeRun:
     entry_impact_speed_m_s: float
     reversal_impact_speed_m_s: float  #: nan: no flank switch
     impact_count: int
-    braking_flank_contacts: int  #: contact onsets on the -y flank
+    braking_flank_contacts: int  #: contact onsets on the -y flank, the wheel turning
+    slow_braking_contacts: int  #: those while the wheel is slower than resisting_speed_rad_s
     braking_flank_penetration_mm: float  #: largest over the run (< 0: smallest gap)
     input_energy_J: float  #: work of the crank through the pin over the index
     brake_work_J: float  #: work of the brake (the part of the resisting work that is its)
@@ -266,6 +283,9 @@ def brake_run(res: DynamicsResult, program: MotionProgram) -> BrakeRun:
     else:
         rest = math.nan  # it coasts: only the locking disc stops it
     t_mouth = 2.0 * d.alpha0 / d.omega1  # alpha = +alpha0: the pin at the mouth
+    # braking-flank onsets, and whether the wheel was then within the STEP band at standstill
+    slow = [abs(state_at(dense, i.time_s)[1]) < prm.resisting_speed_rad_s
+            for i in mt.impacts if i.flank < 0]
     _, w_mouth = state_at(dense, min(t_mouth, float(res.t[-1])))
     return BrakeRun(
         brake_torque_N_m=prm.brake_torque_N_m,
@@ -275,7 +295,8 @@ def brake_run(res: DynamicsResult, program: MotionProgram) -> BrakeRun:
         entry_impact_speed_m_s=mt.entry_impact_speed_m_s,
         reversal_impact_speed_m_s=mt.reversal_impact_speed_m_s,
         impact_count=mt.impact_count,
-        braking_flank_contacts=sum(1 for i in mt.impacts if i.flank < 0),
+        braking_flank_contacts=sum(1 for s in slow if not s),
+        slow_braking_contacts=sum(1 for s in slow if s),
         braking_flank_penetration_mm=braking_flank_penetration_m(res) * MM_PER_M,
         input_energy_J=float(res.work_drive[-1]),
         brake_work_J=brake,
@@ -518,9 +539,25 @@ def anti_backlash(geneva: Geneva, kind: str = "combined", margin: float = DEFAUL
     grid = np.linspace(-geneva.design.alpha0, geneva.design.alpha0, GRID_POINTS)
     m0 = kinetostatic_crank_torque(program, params, total, 0.0, grid)
     m1 = kinetostatic_crank_torque(program, params, total, recommended, grid)
-    if recommended < bracket.without_contact_N_m:
-        notes.append(f"the recommended torque is below the simulated minimum "
-                     f"({bracket.without_contact_N_m:.4g} N m): raise the margin")
+    hi = bracket.without_contact_N_m
+    if braked.braking_flank_penetration_mm > 0.0 or braked.braking_flank_contacts:
+        need = f" to {100 * (hi / kin.torque_N_m - 1.0):.0f} % or more" \
+            if hi > recommended and kin.torque_N_m > 0.0 else ""
+        notes.append(f"at the recommended torque the pin still touches the braking flank (the "
+                     f"simulated minimum is {hi:.4g} N m): raise the margin{need}")
+    if braked.slow_braking_contacts:
+        notes.append(f"{braked.slow_braking_contacts} braking-flank contact(s) while the wheel "
+                     f"turned slower than resisting_speed_rad_s = "
+                     f"{params.resisting_speed_rad_s:g} rad/s, where the model fades every "
+                     f"constant torque, the brake's too, to zero (not counted)")
+    top = kin.max_speed_ratio * geneva.design.omega1
+    if top < SLOW_BAND_FACTOR * params.resisting_speed_rad_s:
+        notes.append(f"the wheel's top speed {top:.3g} rad/s is only "
+                     f"{top / params.resisting_speed_rad_s:.3g} x resisting_speed_rad_s: the "
+                     f"model's brake fades over much of the motion; lower resisting_speed_rad_s")
+    if geneva.design.e == 0.0:
+        notes.append("no clearance (e = 0): the pin touches both flanks at once, there is no "
+                     "backlash to take up")
     return AntiBacklash(
         kind=kind, total_inertia_kg_m2=total, margin=margin, kinematic=kin,
         recommended_torque_N_m=recommended, bracket=bracket, without=without, braked=braked,
