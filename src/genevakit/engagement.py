@@ -73,12 +73,18 @@ class EngagementStudy:
                     cells = []
                     for e in es:
                         row = sel[sel.clearance_mm == e]
-                        cells.append("" if row.empty else
-                                     f"{row.eps_a_deg_s2.iloc[0]:.0f} / "
-                                     f"{row.eps_c_deg_s2.iloc[0]:.0f}")
+                        if row.empty:
+                            cells.append("")
+                            continue
+                        c = row.eps_c_deg_s2.iloc[0]
+                        rev = f"{c:.0f}" if math.isfinite(c) else \
+                            f"({-row.decel_peak_deg_s2.iloc[0]:.0f})"
+                        cells.append(f"{row.eps_a_deg_s2.iloc[0]:.0f} / {rev}")
                     label = "anti-backlash" if brake else "none"
                     lines.append(f"| {slot} | {label} | " + " | ".join(cells) + " |")
             lines.append("")
+        lines += ["(In brackets: no flank switch, so no reversal impact; the largest "
+                  "deceleration after alpha = 0 instead.)", ""]
         pl = self.play
         for j in INERTIAS:
             lines += [f"Entry spike eps_a [deg/s^2] vs the wheel's position at release "
@@ -98,6 +104,12 @@ class EngagementStudy:
                 lines.append(f"| {g0:g} mm | " + " | ".join(f"{v:.0f}" for v in
                                                            row.eps_a_deg_s2) + " |")
             lines.append("")
+            inside = sel[sel.release_angle_deg.abs() <= self.locking_play_deg * (1 + 1e-9)]
+            worst = ", ".join(
+                f"{g0:g} mm: {inside[inside.entry_gap_mm == g0].eps_a_deg_s2.max():.0f}"
+                for g0 in sorted(sel["entry_gap_mm"].unique()))
+            lines += [f"Worst case over the drawn play (J = {j}), per entry gap: {worst} "
+                      f"deg/s^2.", ""]
         return "\n".join(lines)
 
     def to_dict(self) -> dict[str, Any]:
@@ -109,7 +121,10 @@ class EngagementStudy:
 
 def _record(res: Any, **keys: Any) -> dict[str, Any]:
     mt = res.metrics
+    after = (res.alpha > 0.0) & (res.alpha <= res.design.alpha0)
     return {**keys, "eps_a_deg_s2": mt.eps_a_deg_s2, "eps_c_deg_s2": mt.eps_c_deg_s2,
+            "decel_peak_deg_s2": float(np.degrees(np.abs(res.eps2[after]).max()))
+            if after.any() else math.nan,
             "eps_b_deg_s2": mt.eps_b_deg_s2, "eps_d_deg_s2": mt.eps_d_deg_s2,
             "entry_impact_speed_mm_s": mt.entry_impact_speed_m_s * 1e3,
             "reversal_impact_speed_mm_s": mt.reversal_impact_speed_m_s * 1e3,
@@ -206,15 +221,17 @@ def plot_study(study: EngagementStudy) -> Any:
     colours = {"classic": "tab:red", "combined": "tab:blue", "compensated": "tab:green"}
     for row, j in enumerate(INERTIAS):
         sel = df[df.inertia == j]
-        for col, (metric, title) in enumerate((("eps_a_deg_s2", "entry spike |eps_a|"),
-                                                ("eps_c_deg_s2", "reversal spike |eps_c|"))):
+        panels = (("eps_a_deg_s2", "eps_a_deg_s2", "entry spike |eps_a|"),
+                  ("eps_c_deg_s2", "decel_peak_deg_s2",
+                   "reversal |eps_c| (brake: peak decel.)"))
+        for col, (metric, braked_metric, title) in enumerate(panels):
             ax = axes[row, col]
             for slot, colour in colours.items():
                 for brake, style in ((False, "-"), (True, "--")):
                     s = sel[(sel.slot == slot) & (sel.brake == brake)].sort_values(
                         "clearance_mm")
-                    ax.plot(s.clearance_mm, np.abs(s[metric]), style, color=colour,
-                            marker="o", ms=3,
+                    ax.plot(s.clearance_mm, np.abs(s[braked_metric if brake else metric]),
+                            style, color=colour, marker="o", ms=3,
                             label=f"{slot}{' + brake' if brake else ''}")
             ax.set_xscale("log")
             ax.set_xlabel("clearance e [mm]")
@@ -232,7 +249,7 @@ def plot_study(study: EngagementStudy) -> Any:
             / max(math.radians(float(pl.release_angle_deg.abs().max())), 1e-300))
         for x in (-lateral, lateral):
             ax.axvline(x, color="grey", lw=0.8, ls=":")
-        ax.set_xlabel("pin offset at the mouth from the wheel's release angle [mm]")
+        ax.set_xlabel("pin offset at the mouth, rho_e x release angle [mm]")
         ax.set_ylabel("eps_a [deg/s^2]")
         ax.set_title(f"entry spike vs locking play (e = {study.design_clearance_mm:g} mm)")
         ax.grid(True, alpha=0.3)
