@@ -106,10 +106,10 @@ class EngagementStudy:
             lines.append("")
             inside = sel[sel.release_angle_deg.abs() <= self.locking_play_deg * (1 + 1e-9)]
             worst = ", ".join(
-                f"{g0:g} mm: {inside[inside.entry_gap_mm == g0].eps_a_deg_s2.max():.0f}"
+                f"{g0:g} mm: {inside[inside.entry_gap_mm == g0].eps_a_deg_s2.abs().max():.0f}"
                 for g0 in sorted(sel["entry_gap_mm"].unique()))
-            lines += [f"Worst case over the drawn play (J = {j}), per entry gap: {worst} "
-                      f"deg/s^2.", ""]
+            lines += [f"Worst case |eps_a| over the drawn play (J = {j}), per entry gap: "
+                      f"{worst} deg/s^2.", ""]
         return "\n".join(lines)
 
     def to_dict(self) -> dict[str, Any]:
@@ -242,7 +242,7 @@ def plot_study(study: EngagementStudy) -> Any:
         pl = study.play[study.play.inertia == j]
         for g0 in sorted(pl.entry_gap_mm.unique()):
             s = pl[pl.entry_gap_mm == g0].sort_values("release_angle_deg")
-            ax.plot(s.pin_offset_at_mouth_mm, s.eps_a_deg_s2, marker="o", ms=3,
+            ax.plot(s.pin_offset_at_mouth_mm, np.abs(s.eps_a_deg_s2), marker="o", ms=3,
                     label=f"entry gap {g0:g} mm")
         lateral = study.locking_play_deg * math.pi / 180.0 * (
             float(pl.pin_offset_at_mouth_mm.abs().max())
@@ -250,7 +250,8 @@ def plot_study(study: EngagementStudy) -> Any:
         for x in (-lateral, lateral):
             ax.axvline(x, color="grey", lw=0.8, ls=":")
         ax.set_xlabel("pin offset at the mouth, rho_e x release angle [mm]")
-        ax.set_ylabel("eps_a [deg/s^2]")
+        ax.set_ylabel("|eps_a| [deg/s^2]")
+        ax.set_yscale("log")
         ax.set_title(f"entry spike vs locking play (e = {study.design_clearance_mm:g} mm)")
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
