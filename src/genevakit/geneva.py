@@ -259,6 +259,14 @@ class Geneva:
         return self._cached(("contact_motion", kind),
                             lambda: contact_motion(self.program(kind)))
 
+    def anti_backlash(self, kind: str = "combined", margin: float = 0.1) -> Any:
+        """The anti-backlash brake torque of the ``kind`` slot, confirmed by simulation
+        (:func:`genevakit.dynamics.anti_backlash.anti_backlash`)."""
+        from .dynamics.anti_backlash import anti_backlash
+
+        return self._cached(("anti_backlash", kind, float(margin)),
+                            lambda: anti_backlash(self, kind, margin))
+
     def locking_play(self, kind: str = "combined") -> Any:
         """The wheel's angular play in its lock, from the drawn wheel's running clearance
         (:mod:`genevakit.locking_play`)."""
