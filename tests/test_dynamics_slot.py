@@ -16,6 +16,7 @@ from hypothesis import strategies as st
 
 from genevakit.contour import pin_path
 from genevakit.design import GenevaDesign
+from genevakit.dynamics import DynamicsParameters
 from genevakit.dynamics.slot import penetration
 from genevakit.program import make_program
 
@@ -105,3 +106,43 @@ def test_far_flank_standoff_of_the_paper_example():
     neg = np.array([g[1] for g in gaps])
     assert np.allclose(pos, -0.5 * STANDARD.e, atol=1e-12)  # on the path: gap e/2
     assert -neg.min() * 1e3 == pytest.approx(1.43, abs=0.04)
+
+
+@pytest.mark.parametrize("gap", [None, 0.0])
+@given(frac=st.floats(0.0, 1.0), lateral=st.floats(-3e-3, 3e-3), radial=st.floats(-5e-3, 5e-3))
+def test_the_far_side_bound_never_hides_a_contact(gap, frac, lateral, radial):
+    # where the dynamics skips the foot-point solve (slot.FAR_SIDE), the reported value is an
+    # upper bound of the exact penetration, and it is used only where that is negative
+    from genevakit.dynamics.slot import BOUND, flank_offset, mouth_corner
+
+    design = STANDARD if gap is None else STANDARD.replace(entry_gap_mm=gap)
+    program = make_program(design, "combined")
+    d = program.design
+    alpha = -d.alpha0 + frac * (d.alpha0 - d.alpha_p)
+    c = pin_path(program, [alpha]).xy[0][:, 0]
+    x, y = c[0] + radial, c[1] + lateral
+    rho_p = math.sqrt(d.a**2 + d.b**2 - 2 * d.a * d.b * math.cos(d.alpha_p))
+    rho_e = d.entry_radius_mm * 1e-3
+    args = (d.a, d.b, d.alpha0, d.alpha_p, rho_p, rho_e, True, program.path_table,
+            program.shift_table)
+    fast = flank_offset(x, -y, *args, mouth_corner(program, True, far_side=True))
+    exact = flank_offset(x, -y, *args, mouth_corner(program, True))
+    if fast[3] == BOUND:
+        assert exact[0] <= fast[0] + 1e-15
+        assert fast[0] - 0.5 * d.e < 0.0
+    else:
+        assert fast == exact
+
+
+def test_the_far_side_bound_leaves_the_motion_unchanged(monkeypatch):
+    import genevakit.dynamics.problem as problem
+    from genevakit.dynamics import simulate
+
+    for design in (STANDARD, PAPER, STANDARD.replace(entry_gap_mm=0.0)):
+        prog = make_program(design, "combined")
+        fast = simulate(design, prog, DynamicsParameters(wheel_inertia_kg_m2=1.0))
+        monkeypatch.setattr(problem, "FAR_SIDE_BOUND", False)
+        exact = simulate(design, prog, DynamicsParameters(wheel_inertia_kg_m2=1.0))
+        monkeypatch.setattr(problem, "FAR_SIDE_BOUND", True)
+        assert np.array_equal(fast.t, exact.t) and np.array_equal(fast.beta, exact.beta)
+        assert fast.metrics.table2() == exact.metrics.table2()

@@ -49,9 +49,10 @@ P_A, P_B, P_R, P_E, P_ALPHA0, P_ALPHAP, P_OMEGA1, P_J = 0, 1, 2, 3, 4, 5, 6, 7
 P_K, P_N, P_CMAX, P_DMAX, P_MODEL, P_CHI = 8, 9, 10, 11, 12, 13
 P_MUS, P_MUD, P_VS, P_VD, P_FRICTION, P_PINSPIN = 14, 15, 16, 17, 18, 19
 P_TRES, P_CVISC, P_WRES, P_CURVED, P_RHOP, P_RHOE, P_V0MIN = 20, 21, 22, 23, 24, 25, 26
-#: the mouth corner [switch, M_x, M_y, r + e/2] and the flank shift of a compensated entry as
-#: a one-row law table [lo, hi, c_0..c_9] (all zero: not compensated), see :mod:`.slot`
-P_CORNER, P_SHIFT = 27, 31
+#: the mouth corner [switch, M_x, M_y, r + e/2, H, e, far-side level] and the flank shift of
+#: a compensated entry as a one-row law table [lo, hi, c_0..c_9] (all zero: not
+#: compensated), see :mod:`.slot`
+P_CORNER, CORNER_WIDTH, P_SHIFT = 27, 7, 34
 SHIFT_WIDTH = 12
 N_PARAMS = P_SHIFT + SHIFT_WIDTH
 
@@ -103,7 +104,7 @@ def rhs(t: float, y: np.ndarray, v0: float, p: np.ndarray, table: np.ndarray,
     curved = p[P_CURVED] > 0.5
     half_e = 0.5 * p[P_E]
     shift = p[P_SHIFT:P_SHIFT + SHIFT_WIDTH].reshape((1, SHIFT_WIDTH))
-    corner = p[P_CORNER:P_CORNER + 4]
+    corner = p[P_CORNER:P_CORNER + CORNER_WIDTH]
     # both flanks: +y directly, -y through the mirror image of P -- in a loop, so that the
     # foot-point solve (inlined by LLVM wherever it is called) is compiled once, not twice
     d1 = d2 = r1 = r2 = n1x = n1y = n2x = n2y = 0.0

@@ -23,6 +23,9 @@ from .slot import mouth_corner
 
 #: Crank-angle samples of the nominal motion and path used for the set-up.
 SETUP_SAMPLES = 361
+#: Skip the foot-point solve on the far side of a curved section (:data:`.slot.FAR_SIDE`);
+#: False reproduces the exact far-flank diagnostics (the motion is the same to the bit).
+FAR_SIDE_BOUND = True
 #: Crank rotation simulated past the pin's exit (alpha = +alpha0) when the mouth corner is
 #: modelled: the pin rolls over the corner while its penetration falls to zero. [deg]
 EXIT_OVERRUN_DEG = 2.0
@@ -65,7 +68,8 @@ class Problem:
         p[m.P_CURVED] = 1.0 if curved else 0.0
         p[m.P_RHOP], p[m.P_RHOE] = rho_p, rho_e
         p[m.P_V0MIN] = params.min_impact_speed_m_s
-        p[m.P_CORNER:m.P_CORNER + 4] = mouth_corner(program, params.mouth_corner)
+        p[m.P_CORNER:m.P_CORNER + m.CORNER_WIDTH] = mouth_corner(
+            program, params.mouth_corner, far_side=FAR_SIDE_BOUND)
         if program.compensated:
             shift = program.shift_table
             p[m.P_SHIFT:m.P_SHIFT + shift.shape[1]] = shift[0]
