@@ -6,7 +6,8 @@ equations of motion), the caller's stale machine code would still be loaded. Imp
 module registers cache locators for genevakit's kernel files whose source stamp also carries a
 hash of every kernel source (and the numba version), so a change anywhere recompiles every
 kernel that could depend on it. Nothing is deleted; stale entries are simply overwritten.
-Functions outside genevakit are not affected (the locators decline them).
+Functions outside genevakit are not affected (the locators decline them). Only the JIT back end
+uses this (:mod:`genevakit._kernels` imports it when it makes a numba dispatcher).
 """
 
 from __future__ import annotations
@@ -18,12 +19,10 @@ from typing import Any
 
 from numba.core import caching
 
+from ._kernels import KERNEL_MODULES  # the modules that hold numba kernels
+
 _PACKAGE = Path(__file__).resolve().parent
 
-#: The modules that hold numba kernels (relative to the package).
-KERNEL_MODULES = ("pin_path.py", "distance.py", "dynamics/contact.py", "dynamics/friction.py",
-                  "dynamics/slot.py", "dynamics/model.py", "dynamics/solver.py",
-                  "dynamics/dense.py")
 
 
 @functools.cache

@@ -31,10 +31,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 from numpy.typing import NDArray
 
-from . import _kernel_cache  # noqa: F401  (cache locators first: see _kernel_cache)
+from ._kernels import njit  # the AOT module or numba's JIT: see _kernels
 
 #: Highest derivative of beta that :func:`law_derivatives` provides.
 MAX_ORDER = 4

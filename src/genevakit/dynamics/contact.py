@@ -28,9 +28,8 @@ Dyn. 25:357). The force is clipped at zero: a contact never pulls.
 
 from __future__ import annotations
 
-from numba import njit
 
-from .. import _kernel_cache  # noqa: F401  (cache locators first: see _kernel_cache)
+from .._kernels import njit  # the AOT module or numba's JIT: see _kernels
 from ..errors import ParameterError
 
 

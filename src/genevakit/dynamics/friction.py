@@ -17,9 +17,8 @@ It is continuous, zero at v = 0, reaches -+mu_s at |v| = v_s and settles at -+mu
 
 from __future__ import annotations
 
-from numba import njit
 
-from .. import _kernel_cache  # noqa: F401  (cache locators first: see _kernel_cache)
+from .._kernels import njit  # the AOT module or numba's JIT: see _kernels
 from .contact import step
 
 

@@ -37,9 +37,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
-from .. import _kernel_cache  # noqa: F401  (cache locators first: see _kernel_cache)
+from .._kernels import njit  # the AOT module or numba's JIT: see _kernels
 from .contact import elastic_energy, elastic_force, normal_force, step
 from .friction import friction_coefficient
 from .slot import OUTSIDE, flank_offset

@@ -29,9 +29,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
-from .. import _kernel_cache  # noqa: F401  (cache locators first: see _kernel_cache)
+from .._kernels import njit  # the AOT module or numba's JIT: see _kernels
 from ..pin_path import path_point
 from ..program import MotionProgram
 

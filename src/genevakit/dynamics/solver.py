@@ -40,9 +40,8 @@ import time
 from collections.abc import Callable
 
 import numpy as np
-from numba import njit
 
-from .. import _kernel_cache  # noqa: F401  (cache locators first: see _kernel_cache)
+from .._kernels import njit  # the AOT module or numba's JIT: see _kernels
 from ..design import GenevaDesign
 from ..errors import ConvergenceError, ParameterError
 from ..program import MotionProgram, make_program

@@ -1,0 +1,100 @@
+"""Build the ahead-of-time kernel module ``genevakit._aot_kernels`` (see :mod:`._kernels`).
+
+``python -m genevakit._aot_build`` compiles the entry points of
+:data:`genevakit._kernels.EXPORTS` -- the kernel modules' own functions, with everything they
+call -- with ``numba.pycc`` into an extension module beside the package sources, for this
+machine's CPU (the same code numba's JIT generates here, so both back ends give the same
+numbers). The module stores :func:`genevakit._kernels.source_hash` of the sources it was
+built from. Nothing is done when the module present is already built from the current
+sources (``--force`` rebuilds). ``make test`` and ``make demo`` run this after the install.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+
+# the kernels must be numba dispatchers here, whatever module is already built
+os.environ["GENEVAKIT_KERNELS"] = "jit"
+
+import argparse  # noqa: E402
+import importlib  # noqa: E402
+import subprocess  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+from genevakit import _kernels  # noqa: E402
+
+_kernels.BUILDING_AOT = True  # before the kernel modules are imported
+
+MODULE = "_aot_kernels"
+
+
+def current() -> bool:
+    """Whether the built module (if any) is from the current sources (fresh process: an
+    imported extension module cannot be reloaded)."""
+    probe = ("from genevakit import _kernels as k, "
+             f"{MODULE} as m; print(m.source_hash() == k.source_hash())")
+    env = {k: v for k, v in os.environ.items() if k != "GENEVAKIT_KERNELS"}
+    out = subprocess.run([sys.executable, "-c", probe], env=env, capture_output=True,
+                         text=True)
+    return out.returncode == 0 and out.stdout.strip() == "True"
+
+
+def build(output_dir: Path = _kernels._PACKAGE) -> Path:
+    """Compile the module into ``output_dir``; returns its path."""
+    if _kernels.BACKEND != "jit":  # pragma: no cover - the environment is set above
+        raise RuntimeError("the build needs the JIT back end (GENEVAKIT_KERNELS=jit)")
+    from llvmlite import binding
+    from numba.core import types
+    from numba.pycc import CC
+
+    cc = CC(MODULE)
+    cc.output_dir = str(output_dir)
+    cc.target_cpu = binding.get_host_cpu_name()
+    cc.verbose = False
+    for module, kernels in _kernels.EXPORTS.items():
+        mod = importlib.import_module(module)
+        for name, spec in kernels.items():
+            args = tuple(types.float64 if s == _kernels.F else
+                         types.int64 if s == _kernels.I else
+                         types.boolean if s == _kernels.B else _array(s) for s in spec)
+            # the return type as numba's JIT infers it (pycc's own inference is stricter)
+            dispatcher = getattr(mod, name)
+            sig = dispatcher.get_call_template(args, {})[0].cases[0]
+            cc.export(_kernels.export_symbol(module, name), sig)(dispatcher.py_func)
+    digest = _kernels.source_hash()
+
+    def source_hash() -> str:
+        return digest
+
+    cc.export("source_hash", ())(source_hash)
+    cc.compile()
+    return output_dir / Path(cc.output_file).name
+
+
+def _array(spec: str) -> object:
+    from numba.core import types
+
+    ndim = spec.count(":") - spec.count("::1")
+    return types.Array(types.float64, ndim, "C" if spec.endswith("::1]") else "A")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m genevakit._aot_build",
+                                     description=__doc__.splitlines()[0])
+    parser.add_argument("--force", action="store_true", help="rebuild even if current")
+    args = parser.parse_args(argv)
+    if not args.force and current():
+        print(f"genevakit.{MODULE} is current")
+        return 0
+    t0 = time.perf_counter()
+    c0 = time.process_time()
+    path = build()
+    print(f"built {path} in {time.perf_counter() - t0:.1f} s "
+          f"({time.process_time() - c0:.1f} s CPU, plus the C compiler's)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
