@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 export MPLBACKEND := Agg
 
-.PHONY: demo test bench lint clean
+.PHONY: demo test bench lint clean aot
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -18,12 +18,21 @@ $(VENV)/.installed-test: pyproject.toml | $(BIN)/python
 	$(BIN)/python -m pip install --quiet -e '.[test]'
 	touch $(VENV)/.installed $@
 
+# the ahead-of-time compiled kernels (genevakit/_kernels.py): ~15 s once, after an install and
+# after a kernel source changes; a no-op when the module is current
+AOT_BUILD := $(BIN)/python -m genevakit._aot_build
+
+aot: $(VENV)/.installed
+	$(AOT_BUILD)
+
 demo: $(VENV)/.installed
+	$(AOT_BUILD)
 	$(BIN)/genevakit design examples/paper_packinghouse.toml --out out/paper
 	$(BIN)/genevakit compare examples/paper_packinghouse.toml --out out/paper
 	$(BIN)/genevakit cad examples/paper_packinghouse.toml --out out/paper/cad
 
 test: $(VENV)/.installed-test
+	$(AOT_BUILD)
 	@# the browser tests drive Debian's chromium (Playwright never downloads a browser here)
 	command -v chromium >/dev/null || (apt-get update && apt-get install -y chromium)
 	$(BIN)/ruff check src tests benchmarks
@@ -31,7 +40,8 @@ test: $(VENV)/.installed-test
 	$(BIN)/python -m pytest -q
 
 bench: $(VENV)/.installed
+	$(AOT_BUILD)
 	$(BIN)/python benchmarks/run.py
 
 clean:
-	rm -rf $(VENV) out .pytest_cache .mypy_cache .ruff_cache
+	rm -rf $(VENV) out .pytest_cache .mypy_cache .ruff_cache src/genevakit/_aot_kernels.*

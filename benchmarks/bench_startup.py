@@ -1,14 +1,22 @@
-"""Start-up cost of ``genevakit simulate``: cold and warm numba cache, per phase.
+"""Start-up cost of ``genevakit simulate``: both kernel back ends, cold and warm cache, per phase.
 
-Every measurement runs in a fresh Python process (subprocess), so imports and numba's cache
-loading are paid as a user pays them. "cold" points NUMBA_CACHE_DIR at an empty folder (a
-fresh install: every kernel is compiled), "warm" at a folder the previous run filled.
+Every measurement runs in a fresh Python process (subprocess), so imports and the kernels'
+loading are paid as a user pays them. The two back ends (:mod:`genevakit._kernels`):
+
+- ``aot``: the ahead-of-time compiled module (``python -m genevakit._aot_build``, run by
+  ``make``) -- what an install from ``make demo`` / ``make test`` runs;
+- ``jit``: numba's JIT with its on-disk cache (``GENEVAKIT_KERNELS=jit``; the code path of every
+  run before the AOT module existed).
+
+"cold" points NUMBA_CACHE_DIR at an empty folder (a fresh install: the JIT compiles every
+kernel), "warm" at a folder the previous run filled. Measured:
 
 - ``cli``: the whole command ``genevakit simulate examples/paper_packinghouse.toml --no-plots``
   (wall and CPU of the child, best of ``REPEATS`` for warm);
 - ``phases``: the same steps timed one by one inside the child (imports, the first kernel
-  load -- LLVM start-up plus one cached function --, synthesis, the wheel's J, the
-  simulation with its metrics, the metrics summary, writing the files).
+  call, synthesis, the wheel's J, the simulation with its metrics, the metrics summary,
+  writing the files);
+- ``build``: what the AOT module costs once, at install (compiling every entry point).
 
 Run: ``python benchmarks/bench_startup.py`` (or through benchmarks/run.py).
 """
@@ -42,7 +50,7 @@ from genevakit.dynamics import solver
 t0, c0 = mark("imports", t0, c0)
 from genevakit.pin_path import law_derivatives, law_table
 law_derivatives(law_table(np.array([0.0, 1.0]), np.array([[0.0, 1.0]])), np.zeros(1))
-t0, c0 = mark("first kernel load", t0, c0)
+t0, c0 = mark("first kernel call", t0, c0)
 g = Geneva.from_file(sys.argv[1])
 g.program("combined")
 t0, c0 = mark("synthesis", t0, c0)
@@ -63,9 +71,10 @@ print(json.dumps(T))
 """
 
 
-def _run(cmd: list[str], cache: str) -> tuple[float, float, str]:
-    """(wall [s], CPU of the child [s], stdout) of one subprocess with NUMBA_CACHE_DIR."""
-    env = dict(os.environ, NUMBA_CACHE_DIR=cache, MPLBACKEND="Agg")
+def _run(cmd: list[str], cache: str, backend: str = "aot") -> tuple[float, float, str]:
+    """(wall [s], CPU of the child [s], stdout) of one subprocess with NUMBA_CACHE_DIR and the
+    kernel back end ``backend``."""
+    env = dict(os.environ, NUMBA_CACHE_DIR=cache, MPLBACKEND="Agg", GENEVAKIT_KERNELS=backend)
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     proc = subprocess.run(cmd, env=env, capture_output=True, text=True)
@@ -77,15 +86,30 @@ def _run(cmd: list[str], cache: str) -> tuple[float, float, str]:
     return wall, cpu, proc.stdout
 
 
-def cli(cache: str, out: str) -> tuple[float, float]:
+def cli(cache: str, out: str, backend: str) -> tuple[float, float]:
     exe = str(Path(sys.executable).with_name("genevakit"))
-    wall, cpu, _ = _run([exe, "simulate", str(DESIGN), "--no-plots", "--out", out], cache)
+    wall, cpu, _ = _run([exe, "simulate", str(DESIGN), "--no-plots", "--out", out], cache,
+                        backend)
     return wall, cpu
 
 
-def phases(cache: str, out: str) -> list[tuple[str, float, float]]:
-    _, _, stdout = _run([sys.executable, "-c", _PHASES, str(DESIGN), out], cache)
+def phases(cache: str, out: str, backend: str) -> list[tuple[str, float, float]]:
+    _, _, stdout = _run([sys.executable, "-c", _PHASES, str(DESIGN), out], cache, backend)
     return [tuple(x) for x in json.loads(stdout.strip().splitlines()[-1])]
+
+
+_BUILD = """
+import sys
+from pathlib import Path
+from genevakit._aot_build import build
+build(Path(sys.argv[1]))
+"""
+
+
+def build(cache: str, folder: str) -> tuple[float, float]:
+    """(wall, CPU incl. the C compiler) of building the AOT module into ``folder``."""
+    wall, cpu, _ = _run([sys.executable, "-c", _BUILD, folder], cache, "jit")
+    return wall, cpu
 
 
 def _print_phases(label: str, rows: list[tuple[str, float, float]]) -> None:
@@ -96,20 +120,29 @@ def _print_phases(label: str, rows: list[tuple[str, float, float]]) -> None:
 
 
 def main() -> None:
-    print(f"load average {os.getloadavg()[0]:.2f}")
+    from genevakit import _kernels
+
+    print(f"load average {os.getloadavg()[0]:.2f}; AOT module: {_kernels.BACKEND} "
+          f"({_kernels.REASON})")
+    if _kernels.BACKEND != "aot":
+        raise SystemExit("build the AOT module first: python -m genevakit._aot_build")
     with tempfile.TemporaryDirectory() as tmp:
         out = str(Path(tmp) / "out")
         os.makedirs(out)
-        cold_cli = cli(str(Path(tmp) / "c1"), out)
-        warm = [cli(str(Path(tmp) / "c1"), out) for _ in range(REPEATS)]
-        warm_cli = min(warm)
-        print(f"  cli cold: {cold_cli[0]:.2f} s wall, {cold_cli[1]:.2f} s CPU")
-        print(f"  cli warm: {warm_cli[0]:.2f} s wall, {warm_cli[1]:.2f} s CPU "
-              f"(best of {REPEATS})")
-        _print_phases("cold", phases(str(Path(tmp) / "c2"), out))
-        rows = [phases(str(Path(tmp) / "c2"), out) for _ in range(REPEATS)]
-        best = min(rows, key=lambda r: sum(x[1] for x in r))
-        _print_phases("warm", best)
+        for backend in ("jit", "aot"):
+            cache = str(Path(tmp) / f"{backend}-cli")
+            cold = cli(cache, out, backend)
+            warm = min(cli(cache, out, backend) for _ in range(REPEATS))
+            print(f"  {backend} cli cold: {cold[0]:.2f} s wall, {cold[1]:.2f} s CPU")
+            print(f"  {backend} cli warm: {warm[0]:.2f} s wall, {warm[1]:.2f} s CPU "
+                  f"(best of {REPEATS})")
+            cache = str(Path(tmp) / f"{backend}-phases")
+            _print_phases(f"{backend} cold", phases(cache, out, backend))
+            rows = [phases(cache, out, backend) for _ in range(REPEATS)]
+            _print_phases(f"{backend} warm", min(rows, key=lambda r: sum(x[1] for x in r)))
+        os.makedirs(Path(tmp) / "aot")
+        wall, cpu = build(str(Path(tmp) / "build-cache"), str(Path(tmp) / "aot"))
+        print(f"  AOT build (once, at install): {wall:.1f} s wall, {cpu:.1f} s CPU")
 
 
 if __name__ == "__main__":

@@ -27,7 +27,7 @@ print(repr(flank_offset(0.25, 0.013, 0.3, 0.0927, 1.2, 0.2, 0.21, 0.28, True, ta
 
 
 def _run(package_parent: Path) -> str:
-    env = dict(os.environ, PYTHONPATH=str(package_parent))
+    env = dict(os.environ, PYTHONPATH=str(package_parent), GENEVAKIT_KERNELS="jit")
     env.pop("NUMBA_CACHE_DIR", None)
     out = subprocess.run([sys.executable, "-c", PROBE], env=env, capture_output=True,
                          text=True, timeout=300, check=True)

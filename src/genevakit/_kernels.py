@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import functools
 import hashlib
+import importlib
 import os
 from collections.abc import Callable
 from pathlib import Path
@@ -115,14 +116,13 @@ def _load_aot() -> tuple[Any, str]:
     if os.environ.get("GENEVAKIT_KERNELS", "").lower() == "jit":
         return None, "GENEVAKIT_KERNELS=jit"
     try:
-        from . import _aot_kernels  # type: ignore[attr-defined]
+        aot: Any = importlib.import_module(f"{__package__}._aot_kernels")
     except ImportError as exc:
         return None, f"no AOT module ({exc}); build it with `python -m genevakit._aot_build`"
-    built = _aot_kernels.source_hash()
-    if built != source_hash():
+    if aot.source_hash() != source_hash():
         return None, ("the AOT module was built from other kernel sources (edited since the "
                       "build); rebuild it with `python -m genevakit._aot_build`")
-    return _aot_kernels, "built from the current kernel sources"
+    return aot, "built from the current kernel sources"
 
 
 _AOT, REASON = _load_aot()
@@ -206,7 +206,7 @@ class Kernel:
 
     def __repr__(self) -> str:
         where = "AOT" if self._aot is not None else "JIT on first use"
-        return f"<genevakit kernel {self.__module__}.{self.__qualname__} ({where})>"
+        return f"<genevakit kernel {self.__module__}.{self.py_func.__qualname__} ({where})>"
 
 
 def njit(*args: Any, **options: Any) -> Any:

@@ -43,6 +43,8 @@ class _Version(argparse.Action):
         from . import __version__
 
         print(f"genevakit {__version__}")
+        from ._kernels import BACKEND, REASON  # which compiled kernels run, and why
+        print(f"kernels: {'AOT module' if BACKEND == 'aot' else 'numba JIT'} ({REASON})")
         parser.exit(0)
 
 

@@ -28,7 +28,6 @@ Dyn. 25:357). The force is clipped at zero: a contact never pulls.
 
 from __future__ import annotations
 
-
 from .._kernels import njit  # the AOT module or numba's JIT: see _kernels
 from ..errors import ParameterError
 

@@ -17,7 +17,6 @@ It is continuous, zero at v = 0, reaches -+mu_s at |v| = v_s and settles at -+mu
 
 from __future__ import annotations
 
-
 from .._kernels import njit  # the AOT module or numba's JIT: see _kernels
 from .contact import step
 
