@@ -5,7 +5,7 @@
 - AOT and JIT give the same numbers to the last bit (the paper example's compare and simulate
   outputs, run in fresh processes, one forced to the JIT);
 - a module built from other kernel sources is not used (an edited editable install falls back
-  to the JIT and follows the edit);
+  to the JIT and follows the edit), nor one built for another CPU model;
 - a call the AOT function cannot take exactly (a strided or integer array: pycc's wrappers
   would read it as a contiguous float64 one) goes to the JIT and gives the right result;
 - every public kernel is exported, with its argument types.
@@ -120,6 +120,13 @@ def test_a_module_built_from_other_sources_falls_back_to_the_jit(tmp_path):
     assert backend == "jit"
     assert "other kernel sources" in lines[1]
     assert float(changed) != float(value)  # the edited source runs, not the stale module
+
+
+def test_a_module_built_for_another_cpu_is_not_used():
+    assert _kernels._load_aot()[0] is _kernels._AOT
+    module, reason = _kernels._load_aot(cpu="another CPU")
+    assert module is None and "another CPU model" in reason
+    assert _kernels._load_aot(cpu=_kernels.cpu_id())[0] is _kernels._AOT
 
 
 def test_calls_outside_the_exported_types_go_to_the_jit():

@@ -5,8 +5,10 @@
 call -- with ``numba.pycc`` into an extension module beside the package sources, for this
 machine's CPU (the same code numba's JIT generates here, so both back ends give the same
 numbers). The module stores :func:`genevakit._kernels.source_hash` of the sources it was
-built from. Nothing is done when the module present is already built from the current
-sources (``--force`` rebuilds). ``make test`` and ``make demo`` run this after the install.
+built from and :func:`genevakit._kernels.cpu_id` of the CPU it was built for. Nothing is
+done when the module present is in use already (built from the current sources, here;
+``--force`` rebuilds). ``make test``, ``make demo`` and ``make bench`` run this after the
+install.
 """
 
 from __future__ import annotations
@@ -33,8 +35,7 @@ MODULE = "_aot_kernels"
 def current() -> bool:
     """Whether the built module (if any) is from the current sources (fresh process: an
     imported extension module cannot be reloaded)."""
-    probe = ("from genevakit import _kernels as k, "
-             f"{MODULE} as m; print(m.source_hash() == k.source_hash())")
+    probe = ("from genevakit import _kernels as k; print(k.BACKEND == 'aot')")
     env = {k: v for k, v in os.environ.items() if k != "GENEVAKIT_KERNELS"}
     out = subprocess.run([sys.executable, "-c", probe], env=env, capture_output=True,
                          text=True)
@@ -64,11 +65,16 @@ def build(output_dir: Path = _kernels._PACKAGE) -> Path:
             sig = dispatcher.get_call_template(args, {})[0].cases[0]
             cc.export(_kernels.export_symbol(module, name), sig)(dispatcher.py_func)
     digest = _kernels.source_hash()
+    cpu = _kernels.cpu_id()
 
     def source_hash() -> str:
         return digest
 
+    def cpu_id() -> str:
+        return cpu
+
     cc.export("source_hash", ())(source_hash)
+    cc.export("cpu_id", ())(cpu_id)
     cc.compile()
     return output_dir / Path(cc.output_file).name
 

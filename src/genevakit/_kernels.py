@@ -6,18 +6,20 @@ imported by the kernel modules in place of numba's). Two back ends run those sam
 - **AOT** (ahead of time): ``python -m genevakit._aot_build`` (run by ``make test`` and
   ``make demo`` after the install) compiles the entry points of :data:`EXPORTS` with
   ``numba.pycc`` into the extension module ``genevakit._aot_kernels``, which stores the hash
-  of the sources it was built from (:func:`source_hash`). Loading it costs milliseconds and
-  does not import numba: no compile on a fresh install, no numba start-up (~0.6 s) on every run.
+  of the sources it was built from (:func:`source_hash`) and its CPU (:func:`cpu_id`).
+  Loading it costs milliseconds and does not import numba: no compile on a fresh install, no
+  numba start-up (~0.6 s) on every run.
 - **JIT**: numba compiles each kernel on first use and caches it on disk (``cache=True``,
   :mod:`genevakit._kernel_cache`), as before.
 
 The AOT module is used only if it was built from the current kernel sources (an editable
-install whose kernels changed since the build falls back to the JIT; :data:`BACKEND` and
-:data:`REASON` say which back end runs and why) and only for calls whose arguments have
-exactly the exported types (float64 arrays of the declared dimension and layout, Python or
-NumPy float / int64 / bool scalars). Any other call, and any kernel outside :data:`EXPORTS`,
-goes to the JIT dispatcher, created (and numba imported) on first use. The environment
-variable ``GENEVAKIT_KERNELS=jit`` forces the JIT (the build itself runs so).
+install whose kernels changed since the build falls back to the JIT) on this CPU model (it
+is compiled for the build machine's CPU, like numba's JIT code); :data:`BACKEND` and
+:data:`REASON` say which back end runs and why. It is used only for calls whose arguments
+have exactly the exported types (float64 arrays of the declared dimension and layout, Python
+or NumPy float / int64 / bool scalars). Any other call, and any kernel outside
+:data:`EXPORTS`, goes to the JIT dispatcher, created (and numba imported) on first use. The
+environment variable ``GENEVAKIT_KERNELS=jit`` forces the JIT (the build itself runs so).
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ import functools
 import hashlib
 import importlib
 import os
+import platform
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -111,8 +114,24 @@ def source_hash(package: Path = _PACKAGE) -> str:
     return h.hexdigest()
 
 
-def _load_aot() -> tuple[Any, str]:
-    """(the AOT module or None, why)."""
+def cpu_id() -> str:
+    """This machine's CPU as the AOT module is compiled for it: the architecture and, on Linux,
+    the first CPU's model name and feature flags (hashed)."""
+    parts = [platform.machine()]
+    try:
+        with open("/proc/cpuinfo") as info:
+            for line in info:
+                if not line.strip():
+                    break  # the first CPU's block is enough
+                if line.startswith(("model name", "flags")):
+                    parts.append(line.split(":", 1)[1].strip())
+    except OSError:
+        pass
+    return hashlib.sha256("\n".join(parts).encode()).hexdigest()[:16]
+
+
+def _load_aot(cpu: str | None = None) -> tuple[Any, str]:
+    """(the AOT module or None, why); ``cpu``: this machine's :func:`cpu_id` (tests)."""
     if os.environ.get("GENEVAKIT_KERNELS", "").lower() == "jit":
         return None, "GENEVAKIT_KERNELS=jit"
     try:
@@ -122,7 +141,11 @@ def _load_aot() -> tuple[Any, str]:
     if aot.source_hash() != source_hash():
         return None, ("the AOT module was built from other kernel sources (edited since the "
                       "build); rebuild it with `python -m genevakit._aot_build`")
-    return aot, "built from the current kernel sources"
+    if getattr(aot, "cpu_id", str)() != (cpu_id() if cpu is None else cpu):
+        return None, ("the AOT module was built for another CPU model (its machine code may "
+                      "use instructions this one lacks); rebuild it here with "
+                      "`python -m genevakit._aot_build`")
+    return aot, "built from the current kernel sources for this CPU"
 
 
 _AOT, REASON = _load_aot()
