@@ -13,6 +13,8 @@
 
 from __future__ import annotations
 
+import importlib
+import importlib.util
 import json
 import os
 import shutil
@@ -27,6 +29,11 @@ import genevakit
 from genevakit import _kernels
 
 ROOT = Path(__file__).resolve().parent.parent
+
+# what an install without the AOT module runs is the JIT, which every other test covers
+pytestmark = pytest.mark.skipif(
+    importlib.util.find_spec("numba.pycc") is None,
+    reason="this numba has no numba.pycc: the AOT module cannot be built")
 DESIGN = ROOT / "examples" / "paper_packinghouse.toml"
 
 
@@ -163,8 +170,6 @@ def test_a_kernel_that_is_not_exported_runs_on_the_jit_and_calls_exported_ones()
 
 
 def test_every_public_kernel_is_exported_with_its_types():
-    import importlib
-
     for rel in _kernels.KERNEL_MODULES:
         name = "genevakit." + rel.removesuffix(".py").replace("/", ".")
         mod = importlib.import_module(name)

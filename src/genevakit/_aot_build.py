@@ -21,6 +21,7 @@ os.environ["GENEVAKIT_KERNELS"] = "jit"
 
 import argparse  # noqa: E402
 import importlib  # noqa: E402
+import importlib.util  # noqa: E402
 import subprocess  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
@@ -86,6 +87,11 @@ def _array(spec: str) -> object:
     return types.Array(types.float64, ndim, "C" if spec.endswith("::1]") else "A")
 
 
+def pycc_available() -> bool:
+    """Whether the installed numba still has ``numba.pycc`` (deprecated by numba)."""
+    return importlib.util.find_spec("numba.pycc") is not None
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m genevakit._aot_build",
                                      description=__doc__.splitlines()[0])
@@ -93,6 +99,12 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if not args.force and current():
         print(f"genevakit.{MODULE} is current")
+        return 0
+    if not pycc_available():
+        import numba
+
+        print(f"numba {numba.__version__} has no numba.pycc: no AOT module, the kernels run on "
+              "numba's JIT (see the README's Start-up)")
         return 0
     t0 = time.perf_counter()
     c0 = time.process_time()
