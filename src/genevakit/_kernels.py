@@ -136,7 +136,7 @@ def _load_aot(cpu: str | None = None) -> tuple[Any, str]:
         return None, "GENEVAKIT_KERNELS=jit"
     try:
         aot: Any = importlib.import_module(f"{__package__}._aot_kernels")
-    except ImportError as exc:
+    except Exception as exc:  # not built, or not loadable here (e.g. another NumPy ABI)
         return None, f"no AOT module ({exc}); build it with `python -m genevakit._aot_build`"
     if aot.source_hash() != source_hash():
         return None, ("the AOT module was built from other kernel sources (edited since the "
