@@ -61,8 +61,13 @@ def build(output_dir: Path = _kernels._PACKAGE) -> Path:
             args = tuple(types.float64 if s == _kernels.F else
                          types.int64 if s == _kernels.I else
                          types.boolean if s == _kernels.B else _array(s) for s in spec)
-            # the return type as numba's JIT infers it (pycc's own inference is stricter)
             dispatcher = getattr(mod, name)
+            n = dispatcher.py_func.__code__.co_argcount
+            if n != len(spec):
+                raise SystemExit(f"genevakit._kernels.EXPORTS[{module!r}][{name!r}] declares "
+                                 f"{len(spec)} argument types, the kernel takes {n}: update "
+                                 "the declaration")
+            # the return type as numba's JIT infers it (pycc's own inference is stricter)
             sig = dispatcher.get_call_template(args, {})[0].cases[0]
             cc.export(_kernels.export_symbol(module, name), sig)(dispatcher.py_func)
     digest = _kernels.source_hash()

@@ -59,6 +59,8 @@ EXPORTS: dict[str, dict[str, tuple[str, ...]]] = {
         "path_point": (F, F, F, F, B, A2),
         "path_points": (A1, F, F, F, B, A2),
         "lateral_minimum": (F, F, F, F, F, A2),
+        "shifted_point": (F, F, F, F, F, F, F, F, F),
+        "flank_path_points": (A1, F, F, F, B, A2, A2),
     },
     "genevakit.distance": {
         "points_to_polyline": (A2, A2, F),
@@ -75,7 +77,8 @@ EXPORTS: dict[str, dict[str, tuple[str, ...]]] = {
         "friction_coefficient": (F, F, F, F, F),
     },
     "genevakit.dynamics.slot": {
-        "flank_offset": (F, F, F, F, F, F, F, F, B, A2),
+        "flank_offset": (F, F, F, F, F, F, F, F, B, A2, A2, A1),
+        "contact_angles": (A1, A1, F, F, F, F, F, F, F, B, A2, A2, A1, F),
     },
     "genevakit.dynamics.model": {
         "rhs": (F, A1, F, A1, A2, A1, A1),
