@@ -48,9 +48,13 @@ def build(output_dir: Path = _kernels._PACKAGE) -> Path:
     if _kernels.BACKEND != "jit":  # pragma: no cover - the environment is set above
         raise RuntimeError("the build needs the JIT back end (GENEVAKIT_KERNELS=jit)")
     from llvmlite import binding
-    from numba.core import types
+    from numba.core import codegen, types
     from numba.pycc import CC
 
+    # this CPU and its features, as numba's JIT targets them (pycc would take the CPU model's
+    # default features, which a virtual machine may not all offer)
+    host_features = codegen.JITCPUCodegen._customize_tm_features
+    codegen.AOTCPUCodegen._customize_tm_features = host_features  # type: ignore[method-assign,assignment]
     cc = CC(MODULE)
     cc.output_dir = str(output_dir)
     cc.target_cpu = binding.get_host_cpu_name()
