@@ -41,7 +41,7 @@ import numpy as np
 from .._kernels import njit  # the AOT module or numba's JIT: see _kernels
 from .contact import elastic_energy, elastic_force, normal_force, step
 from .friction import friction_coefficient
-from .slot import OUTSIDE, flank_offset
+from .slot import BOUND, OUTSIDE, flank_offset
 
 # --- layout of the parameter vector p -----------------------------------------------------
 P_A, P_B, P_R, P_E, P_ALPHA0, P_ALPHAP, P_OMEGA1, P_J = 0, 1, 2, 3, 4, 5, 6, 7
@@ -51,7 +51,8 @@ P_TRES, P_CVISC, P_WRES, P_CURVED, P_RHOP, P_RHOE, P_V0MIN = 20, 21, 22, 23, 24,
 #: the mouth corner [switch, M_x, M_y, r + e/2, H, e, far-side level] and the flank shift of
 #: a compensated entry as a one-row law table [lo, hi, c_0..c_9] (all zero: not
 #: compensated), see :mod:`.slot`
-P_CORNER, CORNER_WIDTH, P_SHIFT = 27, 7, 34
+#: (and the corner without the far-side bound at P_CORNER_EXACT)
+P_CORNER, CORNER_WIDTH, P_CORNER_EXACT, P_SHIFT = 27, 7, 34, 41
 SHIFT_WIDTH = 12
 N_PARAMS = P_SHIFT + SHIFT_WIDTH
 
@@ -104,21 +105,33 @@ def rhs(t: float, y: np.ndarray, v0: float, p: np.ndarray, table: np.ndarray,
     half_e = 0.5 * p[P_E]
     shift = p[P_SHIFT:P_SHIFT + SHIFT_WIDTH].reshape((1, SHIFT_WIDTH))
     corner = p[P_CORNER:P_CORNER + CORNER_WIDTH]
+    exact = p[P_CORNER_EXACT:P_CORNER_EXACT + CORNER_WIDTH]  # the same, never bounded
     # both flanks: +y directly, -y through the mirror image of P -- in a loop, so that the
-    # foot-point solve (inlined by LLVM wherever it is called) is compiled once, not twice
+    # foot-point solve (inlined by LLVM wherever it is called) is compiled once, not twice.
+    # A far side may come back as a bound (slot.FAR_SIDE); if that bound is the larger
+    # value (the smaller gap, reported as the penetration), a third pass solves it exactly
     d1 = d2 = r1 = r2 = n1x = n1y = n2x = n2y = 0.0
-    for side in range(2):
+    st1 = st2 = 0
+    for it in range(3):
+        if it < 2:
+            side = it
+        elif st1 == BOUND and d1 > d2:
+            side = 0
+        elif st2 == BOUND and d2 > d1:
+            side = 1
+        else:
+            break
         mirror = 1.0 if side == 0 else -1.0
         sk, nkx, nky, stk = flank_offset(px, mirror * py, a, b, p[P_ALPHA0], p[P_ALPHAP],
                                          p[P_RHOP], p[P_RHOE], curved, table, shift,
-                                         corner)
+                                         corner if it < 2 else exact)
         nky = mirror * nky
         dk = FAR if stk == OUTSIDE else sk - half_e
         rk = vx * nkx + vy * nky
         if side == 0:
-            d1, r1, n1x, n1y = dk, rk, nkx, nky
+            d1, r1, n1x, n1y, st1 = dk, rk, nkx, nky, stk
         else:
-            d2, r2, n2x, n2y = dk, rk, nkx, nky
+            d2, r2, n2x, n2y, st2 = dk, rk, nkx, nky, stk
     diag[D_DPOS] = d1
     diag[D_DNEG] = d2
     diag[D_RPOS] = r1

@@ -70,6 +70,8 @@ class Problem:
         p[m.P_V0MIN] = params.min_impact_speed_m_s
         p[m.P_CORNER:m.P_CORNER + m.CORNER_WIDTH] = mouth_corner(
             program, params.mouth_corner, far_side=FAR_SIDE_BOUND)
+        p[m.P_CORNER_EXACT:m.P_CORNER_EXACT + m.CORNER_WIDTH] = mouth_corner(
+            program, params.mouth_corner)
         if program.compensated:
             shift = program.shift_table
             p[m.P_SHIFT:m.P_SHIFT + shift.shape[1]] = shift[0]
