@@ -220,3 +220,34 @@ def test_outlines_valid_and_symmetric(design: GenevaDesign, kind: str) -> None:
     assert poly.symmetric_difference(rot).area <= 2 * 0.01 * poly.length
     mp = part_mass_properties(m.wheel.part, 10.0, 7850.0)
     assert mp.area_m2 * 1e6 == pytest.approx(poly.area, abs=0.01 * poly.length)
+
+
+@pytest.mark.parametrize("changes", [{}, {"entry_gap_mm": 0.0}, {"cad.outer_radius_mm": 300.0},
+                                     {"cad.outer_radius_mm": 280.0}],
+                         ids=["default", "compensated", "larger rim", "trimmed rim"])
+def test_the_wheels_j_is_the_limit_of_the_drawn_parts(changes) -> None:
+    # wheel_integrals integrates the curved flanks exactly; the drawn outline's chords cut
+    # off a little, less and less as the chord tolerance shrinks (error ~ tolerance)
+    import dataclasses
+
+    from genevakit import Geneva
+    from genevakit.cad.wheel import _flank_invariants, _pitch, build_wheel, wheel_integrals
+
+    g = Geneva.from_file(Path(__file__).resolve().parents[1] / "examples"
+                         / "paper_packinghouse.toml")
+    g = g.replace(**changes) if changes else g
+    d, prog = g.design, g.program("combined")
+    prm = g.cad_parameters.resolve(d)
+    area, polar = wheel_integrals(d, prog, prm)
+    errors = []
+    for tol in (1e-3, 1e-4, 1e-5):
+        part = build_wheel(d, prog, dataclasses.replace(prm, chord_tolerance_mm=tol)).part
+        mp = part_mass_properties(part, 1.0, 1.0)  # mm thick, kg/m^3: J [kg m^2] = 1e-15 mm^4
+        errors.append(abs(mp.polar_moment_kg_m2 * 1e15 / polar - 1.0))
+        assert mp.area_m2 * 1e6 == pytest.approx(area, rel=10 * tol / 300.0)
+    assert errors[0] < 1e-6 and errors[2] < 1e-8
+    assert errors[2] < errors[1] < errors[0]
+    # the spectral quadrature of the flank has converged at its node count
+    rng = _pitch(d, prog, prm).flank_range
+    a, b = _flank_invariants(prog, *rng, nodes=24), _flank_invariants(prog, *rng)
+    assert a == pytest.approx(b, rel=1e-8)

@@ -294,18 +294,15 @@ class Geneva:
 
     # --- the wheel as a body --------------------------------------------------------------
     def mass_properties(self, kind: str = "combined") -> MassProperties:
-        """Mass properties of the drawn wheel outline (the [cad] thickness and density). [SI]
+        """Mass properties of the wheel outline (the [cad] thickness and density). [SI]
 
-        Uses the drawing if it was built already, else builds the wheel alone.
+        Of the exact outline (:func:`genevakit.cad.wheel.wheel_integrals`: one pitch, its
+        curved flanks integrated exactly), whether or not the drawing exists, so that J does
+        not depend on the order of the calls; the drawn part's chords cut off ~1e-7 of it.
         """
-        from .cad.massprops import part_mass_properties, wheel_mass_properties
+        from .cad.massprops import wheel_mass_properties
 
         def make() -> MassProperties:
-            model = self._cache.get(("cad", kind))
-            if model is not None:
-                res = model.resolved
-                return part_mass_properties(model.wheel.part, res.thickness_mm,
-                                            res.density_kg_m3)
             return wheel_mass_properties(self.design, self.cad_parameters,
                                          program=self.program(kind))
 

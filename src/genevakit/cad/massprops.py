@@ -102,7 +102,8 @@ def wheel_mass_properties(design: GenevaDesign, params: CadParameters | None = N
     ``polar_moment_kg_m2`` is the wheel's inertia about its axis, J of the equation of motion.
     ``program``: the motion program whose slot is drawn (default: ``kind`` with the default
     synthesis). From one pitch of the outline (:func:`genevakit.cad.wheel.wheel_integrals`),
-    without drawing the wheel; equal to the drawn part's to round-off (tested).
+    without drawing the wheel, its curved flanks integrated exactly: the drawn part's chords
+    (1 micrometre) cut off ~1e-7 of J, and it converges to this value (tested).
     """
     from ..program import make_program
     from .wheel import wheel_integrals

@@ -22,6 +22,7 @@ repeated z times. The bore is a clockwise circle.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -154,7 +155,8 @@ def _flank_half(design: GenevaDesign, program: MotionProgram, prm: ResolvedParam
                 tol: float) -> tuple[list[Primitive], float, float]:
     """+y half of slot 0 without the mouth extension: bottom centre -> mouth (alpha0).
 
-    Returns (primitives, rim radius, flank chord error).
+    Returns (primitives, rim radius, flank chord error). A curved flank is the Polyline
+    labelled "flank", sampled from s = alpha_p to s = alpha0 of fn(-s) (:func:`_flank_fn`).
     """
     a, b = design.center_distance_mm, float(design.crank_radius_mm)
     r, e = design.pin_radius_mm, design.clearance_mm
@@ -174,7 +176,10 @@ def _flank_half(design: GenevaDesign, program: MotionProgram, prm: ResolvedParam
         items.append(Arc((depth + w, 0.0), w, math.pi, -0.5 * math.pi))
     fn = _flank_fn(program)
     # the flank from the junction (alpha = -alpha_p) out to the mouth (alpha = -alpha0)
-    t, p, err = sample_curve(lambda s: fn(-s), ap, a0, tol)
+    if tol > 0.0:
+        t, p, err = sample_curve(lambda s: fn(-s), ap, a0, tol)
+    else:  # wheel_integrals' topology outline: evenly spaced points, the integrals are exact
+        p, err = fn(-np.linspace(ap, a0, TOPOLOGY_POINTS)), math.nan
     straight = bool(np.all(np.abs(p[:, 1] - w) <= 1e-9 * a))
     junction = (float(p[0, 0]), w)
     items.append(Line((depth + rb, w), junction))
@@ -189,23 +194,31 @@ def _flank_half(design: GenevaDesign, program: MotionProgram, prm: ResolvedParam
 
 
 def _to_rim(half: list[Primitive], rim: float, program: MotionProgram, design: GenevaDesign,
-            tol: float) -> list[Primitive]:
-    """Extend (tangent line) or trim (exact re-sampling) the flank so it ends on the rim."""
+            tol: float) -> tuple[list[Primitive], float]:
+    """Extend (tangent line) or trim (exact re-sampling) the flank so it ends on the rim.
+
+    Returns the primitives and the end of the curved flank's parameter s (alpha0, or where
+    it was trimmed).
+    """
     last = half[-1]
     end = np.asarray(last.end)
     r_end = float(np.hypot(*end))
     if abs(rim - r_end) <= 1e-9 * rim:
-        return half
+        return half, design.alpha0
     if rim > r_end:
-        prev = np.asarray(last.points(tol)[-2])
-        u = end - prev
+        if isinstance(last, Polyline):  # the exact tangent at the mouth, not the last chord's
+            fn = _flank_fn(program)
+            h = 1e-6 * design.alpha0
+            u = (fn(np.array([-(design.alpha0 + h)])) - fn(np.array([-(design.alpha0 - h)])))[0]
+        else:
+            u = end - np.asarray(last.start)
         u /= np.hypot(*u)
         # |end + s u| = rim
         bq = float(end @ u)
         s = -bq + math.sqrt(bq * bq - (r_end * r_end - rim * rim))
         corner = end + s * u
         return [*half, Line((float(end[0]), float(end[1])),
-                            (float(corner[0]), float(corner[1])))]
+                            (float(corner[0]), float(corner[1])))], design.alpha0
     # trim: find alpha where the flank crosses the rim, sample anew up to there
     fn = _flank_fn(program)
     lo, hi = design.alpha_p, design.alpha0
@@ -218,7 +231,10 @@ def _to_rim(half: list[Primitive], rim: float, program: MotionProgram, design: G
             lo = mid
         else:
             hi = mid
-    t, p, err = sample_curve(lambda s: fn(-s), design.alpha_p, lo, tol)
+    if tol > 0.0:
+        t, p, err = sample_curve(lambda s: fn(-s), design.alpha_p, lo, tol)
+    else:  # wheel_integrals' topology outline (see _flank_half)
+        p, err = fn(-np.linspace(design.alpha_p, lo, TOPOLOGY_POINTS)), math.nan
     out = list(half[:-1])
     if isinstance(last, Polyline):
         p[0] = last.start
@@ -226,7 +242,7 @@ def _to_rim(half: list[Primitive], rim: float, program: MotionProgram, design: G
     else:  # straight flank: shorten the line
         x = math.sqrt(rim * rim - last.end[1] ** 2)
         out.append(Line(last.start, (x, last.end[1])))
-    return out
+    return out, lo
 
 
 @dataclass(frozen=True)
@@ -244,19 +260,27 @@ class _Pitch:
     depth: float
     bore: float
     flank_err: float
+    flank_range: tuple[float, float] | None  #: s = -alpha of the curved flank, None: straight
 
 
-def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters) -> _Pitch:
-    """One pitch of the outline, validated: the chain of primitives the wheel repeats z times."""
+def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters,
+           tol: float | None = None) -> _Pitch:
+    """One pitch of the outline, validated: the chain of primitives the wheel repeats z times.
+
+    ``tol``: the flank's chord tolerance (default: the drawing's; 0: evenly spaced points for
+    :func:`wheel_integrals`); the locking arc's default radius is set from the exact distance
+    to the flank, whatever the sampling.
+    """
     z = design.slots
     a = design.center_distance_mm
-    tol = prm.chord_tolerance_mm
+    tol = prm.chord_tolerance_mm if tol is None else tol
     half, rim_default, flank_err = _flank_half(design, program, prm, tol)
     rim = rim_default if prm.outer_radius_mm is None else prm.outer_radius_mm
-    half = _to_rim(half, rim, program, design, tol)
+    half, s_end = _to_rim(half, rim, program, design, tol)
+    curved = any(isinstance(it, Polyline) and it.label == "flank" for it in half)
     flank_err = max([it.chord_error for it in half if isinstance(it, Polyline)], default=0.0)
     corner = np.asarray(half[-1].end)
-    pts = np.concatenate([it.points(tol) for it in half])
+    pts = np.concatenate([it.points(prm.chord_tolerance_mm) for it in half])
     polar = np.arctan2(pts[:, 1], pts[:, 0])
     if polar.max() >= math.pi / z:
         raise ParameterError(
@@ -266,9 +290,15 @@ def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters
     # locking arc between slot 0 and slot 1
     half_pitch = math.pi / z
     center = np.array([a * math.cos(half_pitch), a * math.sin(half_pitch)])
-    d_slot = float(np.min(np.hypot(*(pts - center).T)))
-    line = LineString(pts)
-    d_slot = min(d_slot, float(shapely.distance(shapely.Point(center), line)))
+    # the slot's distance from the lock centre: its lines and arcs as drawn (at the drawing's
+    # tolerance), the curved flank exactly, so that the locking arc does not depend on how
+    # finely the flank was sampled
+    exact = [it for it in half if not (isinstance(it, Polyline) and it.label == "flank")]
+    fine = np.concatenate([it.points(prm.chord_tolerance_mm) for it in exact])
+    d_slot = min(float(np.min(np.hypot(*(fine - center).T))),
+                 float(shapely.distance(shapely.Point(center), LineString(fine))))
+    if curved:
+        d_slot = min(d_slot, _nearest_on_flank(program, design.alpha_p, s_end, center))
     run = prm.running_clearance_mm
     if prm.locking_disc_radius_mm is None:
         lock_r = d_slot - 2.0 * prm.min_wall_mm
@@ -323,7 +353,63 @@ def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters
         raise ParameterError("bore_diameter_mm", bore,
                              f"a diameter below {2 * hub:.4g} mm (the bore would cut the slots)")
     return _Pitch(tuple(unit), tuple(half), rim, center, lock_r, disc_r, lock_arc, d_slot,
-                  depth, bore, flank_err)
+                  depth, bore, flank_err, (design.alpha_p, s_end) if curved else None)
+
+
+def _nearest_on_flank(program: MotionProgram, s0: float, s1: float,
+                      point: NDArray[np.float64]) -> float:
+    """Smallest distance from ``point`` to the exact curved flank fn(-s), s in [s0, s1]: a
+    grid of 65 points, then three rounds of 33 points in the bracket of the best one (each
+    shrinking it 16-fold, to 2e-4 of a degree: the distance is stationary there, so it is
+    exact to ~1e-9 mm). [mm]"""
+    fn = _flank_fn(program)
+    lo, hi, n = s0, s1, 65
+    best = math.inf
+    for _ in range(4):
+        grid = np.linspace(lo, hi, n)
+        dist = np.hypot(*(fn(-grid) - point).T)
+        k = int(np.argmin(dist))
+        best = min(best, float(dist[k]))
+        lo, hi, n = grid[max(k - 1, 0)], grid[min(k + 1, grid.size - 1)], 33
+    return best
+
+
+#: Chebyshev points of the exact flank integrals (:func:`_flank_invariants`); the tests show
+#: the integrals converged to round-off at half as many.
+FLANK_NODES = 48
+#: Points of the curved flank in the outline :func:`wheel_integrals` checks for its topology
+#: (evenly spaced in the crank angle: chords of ~1 deg); the integrals themselves are exact.
+TOPOLOGY_POINTS = 65
+
+
+def _flank_invariants(program: MotionProgram, s0: float, s1: float,
+                      nodes: int = FLANK_NODES) -> NDArray[np.float64]:
+    """[A, J] contribution of the exact curved flank fn(-s), s from s0 to s1, by the
+    rotation-invariant forms of :func:`genevakit.cad.geometry.invariant_integrals`: x(s) and
+    y(s) interpolated at Chebyshev points and differentiated as the interpolant, integrated by
+    Gauss-Legendre. [mm^2, mm^4]"""
+    x, value, slope, w = _quadrature_matrices(nodes)
+    pts = _flank_fn(program)(-(0.5 * (s0 + s1) + 0.5 * (s1 - s0) * x))
+    px, py = value @ pts[:, 0], value @ pts[:, 1]
+    dx, dy = slope @ pts[:, 0], slope @ pts[:, 1]
+    form = (px * dy - py * dx) * w  # x dy - y dx, in the variable u (its scale cancels)
+    return np.array([0.5 * form.sum(), 0.25 * ((px * px + py * py) * form).sum()])
+
+
+@functools.lru_cache(maxsize=4)
+def _quadrature_matrices(nodes: int) -> tuple[NDArray[np.float64], ...]:
+    """Chebyshev points x of the first kind on [-1, 1], the matrices that take samples there
+    to the interpolant's values and derivatives at the Gauss-Legendre points, and the
+    Gauss-Legendre weights."""
+    from numpy.polynomial import chebyshev as cheb
+
+    x = np.cos(np.pi * (np.arange(nodes) + 0.5) / nodes)
+    u, w = np.polynomial.legendre.leggauss(nodes)
+    to_coeffs = np.linalg.inv(cheb.chebvander(x, nodes - 1))
+    value = cheb.chebvander(u, nodes - 1) @ to_coeffs
+    der = np.stack([cheb.chebder(np.eye(nodes)[k]) for k in range(nodes)])  # (n, n-1)
+    slope = cheb.chebvander(u, nodes - 2) @ der.T @ to_coeffs
+    return x, value, slope, w
 
 
 def _bore(bore: float) -> tuple[Profile, ...]:
@@ -336,15 +422,33 @@ def wheel_integrals(design: GenevaDesign, program: MotionProgram,
     drawing the whole wheel: z times one pitch by the rotation-invariant forms
     (:func:`genevakit.cad.geometry.invariant_integrals`), minus the bore. [mm^2, mm^4]
 
-    The same primitives as :func:`build_wheel`'s outline, so the same values to round-off;
-    the centroid is on the axis by the z-fold symmetry.
+    The outline of :func:`build_wheel`, with its curved flanks integrated exactly (spectral
+    quadrature of the curve) rather than along the drawing's chords, which cut off up to the
+    chord tolerance: the drawn part's values differ from these by that (about 1e-6
+    relative at 1 micrometre, tested). The pitch is sampled for its
+    topology checks only (TOPOLOGY_POINTS on the curved flank); the centroid is on the axis by
+    the z-fold symmetry.
     """
-    pitch = _pitch(design, program, prm)
-    chain = LineString(np.concatenate([it.points(prm.chord_tolerance_mm)[:-1]
-                                       for it in pitch.unit] + [[pitch.unit[-1].end]]))
+    pitch = _pitch(design, program, prm, 0.0)  # the flank at TOPOLOGY_POINTS
+    tol = prm.chord_tolerance_mm
+    chain = LineString(np.concatenate([it.points(tol)[:-1] for it in pitch.unit]
+                                      + [[pitch.unit[-1].end]]))
     if not chain.is_simple:  # the rest of the outline repeats it within its own pitch
-        raise GeometryError("the wheel outline is not simple: one pitch of it crosses itself")
-    total = design.slots * np.sum([invariant_integrals(it) for it in pitch.unit], axis=0)
+        pitch = _pitch(design, program, prm)  # at the drawing's tolerance before giving up
+        chain = LineString(np.concatenate([it.points(prm.chord_tolerance_mm)[:-1]
+                                           for it in pitch.unit] + [[pitch.unit[-1].end]]))
+        if not chain.is_simple:
+            raise GeometryError("the wheel outline is not simple: one pitch of it crosses "
+                                "itself")
+    # lines and arcs exactly; each sampled flank (the +y one and its mirror, whose
+    # contributions are equal) by the exact curve's quadrature instead of its chords
+    flanks = [it for it in pitch.unit if isinstance(it, Polyline) and it.label == "flank"]
+    rest = [it for it in pitch.unit if not (isinstance(it, Polyline) and it.label == "flank")]
+    total = np.sum([invariant_integrals(it) for it in rest], axis=0)
+    if flanks:
+        assert pitch.flank_range is not None
+        total = total + len(flanks) * _flank_invariants(program, *pitch.flank_range)
+    total = design.slots * total
     for hole in _bore(pitch.bore):
         total = total + np.sum([invariant_integrals(it) for it in hole.items], axis=0)
     return np.asarray(total, dtype=float)
