@@ -76,7 +76,7 @@ def format_table(results: dict[str, Any]) -> str:
         ratio = abs(b) / abs(a) if a and math.isfinite(a) and math.isfinite(b) else math.nan
         lines.append(f"{label:27s} {a:10.1f} {b:10.1f} {ratio:7.2f}   "
                      f"{PAPER_TABLE2['classic'][key]:14.0f} {PAPER_TABLE2['combined'][key]:6.0f}")
-    extra = [("exit jump: eps2 when the pin leaves", c.exit_jump_deg_s2, n.exit_jump_deg_s2,
+    extra = [("exit jump: eps2 as the pin passes the mouth", c.exit_jump_deg_s2, n.exit_jump_deg_s2,
               "deg/s^2"),
              ("nominal peak |eps2| (no clearance)", c.nominal_peak_accel_deg_s2,
               n.nominal_peak_accel_deg_s2, "deg/s^2"),
