@@ -359,18 +359,24 @@ def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters
 def _nearest_on_flank(program: MotionProgram, s0: float, s1: float,
                       point: NDArray[np.float64]) -> float:
     """Smallest distance from ``point`` to the exact curved flank fn(-s), s in [s0, s1]: a
-    grid of 65 points, then three rounds of 33 points in the bracket of the best one (each
-    shrinking it 16-fold, to 2e-4 of a degree: the distance is stationary there, so it is
-    exact to ~1e-9 mm). [mm]"""
+    grid of 65 points, 65 more in the bracket of the best one (32-fold finer), then the
+    vertex of the parabola through the best three, evaluated on the curve (the distance is
+    smooth and stationary there: exact to ~1e-10 mm). [mm]"""
     fn = _flank_fn(program)
-    lo, hi, n = s0, s1, 65
+    lo, hi = s0, s1
     best = math.inf
-    for _ in range(4):
-        grid = np.linspace(lo, hi, n)
+    for _ in range(2):
+        grid = np.linspace(lo, hi, 65)
         dist = np.hypot(*(fn(-grid) - point).T)
         k = int(np.argmin(dist))
         best = min(best, float(dist[k]))
-        lo, hi, n = grid[max(k - 1, 0)], grid[min(k + 1, grid.size - 1)], 33
+        lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, grid.size - 1)]
+    if 0 < k < grid.size - 1:
+        d0, d1, d2 = dist[k - 1], dist[k], dist[k + 1]
+        curv = d0 - 2.0 * d1 + d2
+        if curv > 0.0:
+            u = grid[k] + 0.5 * (d0 - d2) / curv * (grid[1] - grid[0])
+            best = min(best, float(np.hypot(*(fn(np.array([-u]))[0] - point))))
     return best
 
 
@@ -378,8 +384,10 @@ def _nearest_on_flank(program: MotionProgram, s0: float, s1: float,
 #: the integrals converged to round-off at half as many.
 FLANK_NODES = 48
 #: Points of the curved flank in the outline :func:`wheel_integrals` checks for its topology
-#: (evenly spaced in the crank angle: chords of ~1 deg); the integrals themselves are exact.
+#: (evenly spaced in the crank angle: chords of ~1 deg), and the chord tolerance of its arcs
+#: there [mm]; the integrals themselves are exact.
 TOPOLOGY_POINTS = 65
+TOPOLOGY_ARC_TOLERANCE_MM = 0.01
 
 
 def _flank_invariants(program: MotionProgram, s0: float, s1: float,
@@ -430,7 +438,7 @@ def wheel_integrals(design: GenevaDesign, program: MotionProgram,
     the z-fold symmetry.
     """
     pitch = _pitch(design, program, prm, 0.0)  # the flank at TOPOLOGY_POINTS
-    tol = prm.chord_tolerance_mm
+    tol = max(prm.chord_tolerance_mm, TOPOLOGY_ARC_TOLERANCE_MM)  # arcs, for the topology
     chain = LineString(np.concatenate([it.points(tol)[:-1] for it in pitch.unit]
                                       + [[pitch.unit[-1].end]]))
     if not chain.is_simple:  # the rest of the outline repeats it within its own pitch
