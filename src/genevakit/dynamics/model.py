@@ -41,7 +41,7 @@ import numpy as np
 from .._kernels import njit  # the AOT module or numba's JIT: see _kernels
 from .contact import elastic_energy, elastic_force, normal_force, step
 from .friction import friction_coefficient
-from .slot import BOUND, OUTSIDE, flank_offset
+from .slot import BOUND, INSIDE, MOUTH_TOLERANCE, OUTSIDE, flank_offset
 
 # --- layout of the parameter vector p -----------------------------------------------------
 P_A, P_B, P_R, P_E, P_ALPHA0, P_ALPHAP, P_OMEGA1, P_J = 0, 1, 2, 3, 4, 5, 6, 7
@@ -103,9 +103,6 @@ def rhs(t: float, y: np.ndarray, v0: float, p: np.ndarray, table: np.ndarray,
     vy = vpy - w2 * px
     curved = p[P_CURVED] > 0.5
     half_e = 0.5 * p[P_E]
-    shift = p[P_SHIFT:P_SHIFT + SHIFT_WIDTH].reshape((1, SHIFT_WIDTH))
-    corner = p[P_CORNER:P_CORNER + CORNER_WIDTH]
-    exact = p[P_CORNER_EXACT:P_CORNER_EXACT + CORNER_WIDTH]  # the same, never bounded
     # both flanks: +y directly, -y through the mirror image of P -- in a loop, so that the
     # foot-point solve (inlined by LLVM wherever it is called) is compiled once, not twice.
     # A far side may come back as a bound (slot.FAR_SIDE); if that bound is the larger
@@ -122,9 +119,16 @@ def rhs(t: float, y: np.ndarray, v0: float, p: np.ndarray, table: np.ndarray,
         else:
             break
         mirror = 1.0 if side == 0 else -1.0
-        sk, nkx, nky, stk = flank_offset(px, mirror * py, a, b, p[P_ALPHA0], p[P_ALPHAP],
-                                         p[P_RHOP], p[P_RHOE], curved, table, shift,
-                                         corner if it < 2 else exact)
+        if (not curved or px <= p[P_RHOP]) and px <= p[P_RHOE] * (1.0 + MOUTH_TOLERANCE):
+            # a straight flank y = +-(r + e/2) (flank_offset's first branch, written out: the
+            # call with its table arguments costs more than the answer)
+            sk, nkx, nky, stk = mirror * py, 0.0, 1.0, INSIDE
+        else:
+            shift = p[P_SHIFT:P_SHIFT + SHIFT_WIDTH].reshape((1, SHIFT_WIDTH))
+            at = P_CORNER if it < 2 else P_CORNER_EXACT  # the exact pass: never bounded
+            sk, nkx, nky, stk = flank_offset(px, mirror * py, a, b, p[P_ALPHA0], p[P_ALPHAP],
+                                             p[P_RHOP], p[P_RHOE], curved, table, shift,
+                                             p[at:at + CORNER_WIDTH])
         nky = mirror * nky
         dk = FAR if stk == OUTSIDE else sk - half_e
         rk = vx * nkx + vy * nky
