@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from genevakit.contour import pin_path
@@ -109,29 +109,37 @@ def test_far_flank_standoff_of_the_paper_example():
 
 
 @pytest.mark.parametrize("gap", [None, 0.0])
-@given(frac=st.floats(0.0, 1.0), lateral=st.floats(-3e-3, 3e-3), radial=st.floats(-5e-3, 5e-3))
-def test_the_far_side_bound_never_hides_a_contact(gap, frac, lateral, radial):
-    # where the dynamics skips the foot-point solve (slot.FAR_SIDE), the reported value is an
-    # upper bound of the exact penetration, and it is used only where that is negative
-    from genevakit.dynamics.slot import BOUND, flank_offset, mouth_corner
+@settings(deadline=None)
+@given(t_frac=st.floats(0.0, 1.0), offset=st.floats(-2e-3, 2e-3), speed=st.floats(-2.0, 2.0))
+def test_the_far_side_bound_never_hides_a_contact(gap, t_frac, offset, speed):
+    # where the dynamics skips the foot-point solve (model.FAR_SIDE) the reported value is an
+    # upper bound of the exact penetration, below zero; forces and the smaller gap are exact
+    import genevakit.dynamics.model as m
+    from genevakit.dynamics.parameters import WheelInertia
+    from genevakit.dynamics.problem import Problem
 
     design = STANDARD if gap is None else STANDARD.replace(entry_gap_mm=gap)
     program = make_program(design, "combined")
-    d = program.design
-    alpha = -d.alpha0 + frac * (d.alpha0 - d.alpha_p)
-    c = pin_path(program, [alpha]).xy[0][:, 0]
-    x, y = c[0] + radial, c[1] + lateral
-    rho_p = math.sqrt(d.a**2 + d.b**2 - 2 * d.a * d.b * math.cos(d.alpha_p))
-    rho_e = d.entry_radius_mm * 1e-3
-    args = (d.a, d.b, d.alpha0, d.alpha_p, rho_p, rho_e, True, program.path_table,
-            program.shift_table)
-    fast = flank_offset(x, -y, *args, mouth_corner(program, True, far_side=True))
-    exact = flank_offset(x, -y, *args, mouth_corner(program, True))
-    if fast[3] == BOUND:
-        assert exact[0] <= fast[0] + 1e-15
-        assert fast[0] - 0.5 * d.e < 0.0
-    else:
-        assert fast == exact
+    prob = Problem(design, program, DynamicsParameters(), WheelInertia(0.78, "test"))
+    exact_p = prob.p.copy()
+    exact_p[m.P_FARLEVEL] = -math.inf
+    t = t_frac * prob.t_end
+    nominal = program.at_time(t)
+    y = np.zeros(m.N_STATE)
+    y[0] = float(nominal.beta) + offset
+    y[1] = float(nominal.omega2) * (1.0 + speed)
+    out = []
+    for p in (prob.p, exact_p):
+        dy, diag = np.zeros(m.N_STATE), np.zeros(m.N_DIAG)
+        m.rhs(t, y, 0.01, p, prob.table, dy, diag)
+        out.append((dy, diag))
+    (dy_f, d_f), (dy_e, d_e) = out
+    assert np.array_equal(dy_f, dy_e)
+    assert d_f[m.D_DELTA] == d_e[m.D_DELTA] and d_f[m.D_FN] == d_e[m.D_FN]
+    for k in (m.D_DPOS, m.D_DNEG):
+        if d_f[k] != d_e[k]:
+            assert d_e[k] <= d_f[k] + 1e-15
+            assert d_f[k] < -0.25 * design.e
 
 
 def test_the_far_side_bound_leaves_the_motion_unchanged(monkeypatch):

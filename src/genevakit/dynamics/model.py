@@ -48,13 +48,23 @@ P_A, P_B, P_R, P_E, P_ALPHA0, P_ALPHAP, P_OMEGA1, P_J = 0, 1, 2, 3, 4, 5, 6, 7
 P_K, P_N, P_CMAX, P_DMAX, P_MODEL, P_CHI = 8, 9, 10, 11, 12, 13
 P_MUS, P_MUD, P_VS, P_VD, P_FRICTION, P_PINSPIN = 14, 15, 16, 17, 18, 19
 P_TRES, P_CVISC, P_WRES, P_CURVED, P_RHOP, P_RHOE, P_V0MIN = 20, 21, 22, 23, 24, 25, 26
-#: the mouth corner [switch, M_x, M_y, r + e/2, H, e, far-side level] and the flank shift of
-#: a compensated entry as a one-row law table [lo, hi, c_0..c_9] (all zero: not
-#: compensated), see :mod:`.slot`
-#: (and the corner without the far-side bound at P_CORNER_EXACT)
-P_CORNER, CORNER_WIDTH, P_CORNER_EXACT, P_SHIFT = 27, 7, 34, 41
+#: the mouth corner [switch, M_x, M_y, r + e/2] (see :mod:`.slot`), the far side's depth H
+#: and level (FAR_SIDE below), and the flank shift of a compensated entry as a one-row law
+#: table [lo, hi, c_0..c_9] (all zero: not compensated)
+P_CORNER, CORNER_WIDTH, P_FARDEPTH, P_FARLEVEL, P_SHIFT = 27, 4, 31, 32, 33
 SHIFT_WIDTH = 12
 N_PARAMS = P_SHIFT + SHIFT_WIDTH
+
+#: FAR_SIDE: a pin on the far side of a curved section's path (the -y flank while it drives
+#: the +y one, and the other way round on exit) is a whole slot width away. The flank's
+#: generating path never comes below the slot axis by more than H (p[P_FARDEPTH],
+#: :func:`.slot.path_depth`), so there the penetration is at most y + H - e/2 (y the pin
+#: centre's offset towards that flank: the straight flank and the mouth corner's exact value
+#: bound it too). Where that bound is below p[P_FARLEVEL] (-max(e/4, FAR_SIDE_MARGIN_M), or
+#: -inf: never) :func:`rhs` takes it instead of the foot-point solve: no contact is possible
+#: there, and the bound's rate (the lateral speed) only makes the free-flight step limit more
+#: cautious. If the bound would be reported as the smaller gap, a third pass solves it.
+FAR_SIDE_MARGIN_M = 5e-5
 
 # --- state vector y ------------------------------------------------------------------------
 Y_BETA, Y_OMEGA, Y_WDRIVE, Y_WDAMP, Y_WFRIC, Y_WRES = 0, 1, 2, 3, 4, 5
@@ -119,16 +129,28 @@ def rhs(t: float, y: np.ndarray, v0: float, p: np.ndarray, table: np.ndarray,
         else:
             break
         mirror = 1.0 if side == 0 else -1.0
+        yk = mirror * py
+        stk = -1
         if (not curved or px <= p[P_RHOP]) and px <= p[P_RHOE] * (1.0 + MOUTH_TOLERANCE):
             # a straight flank y = +-(r + e/2) (flank_offset's first branch, written out: the
             # call with its table arguments costs more than the answer)
-            sk, nkx, nky, stk = mirror * py, 0.0, 1.0, INSIDE
-        else:
+            sk, nkx, nky, stk = yk, 0.0, 1.0, INSIDE
+        elif it < 2 and yk + p[P_FARDEPTH] - half_e < p[P_FARLEVEL]:
+            sk, nkx, nky, stk = yk + p[P_FARDEPTH], 0.0, 1.0, BOUND  # FAR_SIDE
+            if p[P_CORNER] > 0.5:  # beyond the mouth the corner's exact value may be larger
+                cx = p[P_CORNER + 1] - px
+                cy = p[P_CORNER + 2] - yk
+                dist = math.sqrt(cx * cx + cy * cy)
+                cs = p[P_CORNER + 3] - dist
+                if cs - half_e >= p[P_FARLEVEL]:
+                    stk = -1  # near the corner: solve
+                elif cs > sk:
+                    sk, nkx, nky = cs, cx / dist, cy / dist
+        if stk < 0:
             shift = p[P_SHIFT:P_SHIFT + SHIFT_WIDTH].reshape((1, SHIFT_WIDTH))
-            at = P_CORNER if it < 2 else P_CORNER_EXACT  # the exact pass: never bounded
-            sk, nkx, nky, stk = flank_offset(px, mirror * py, a, b, p[P_ALPHA0], p[P_ALPHAP],
+            sk, nkx, nky, stk = flank_offset(px, yk, a, b, p[P_ALPHA0], p[P_ALPHAP],
                                              p[P_RHOP], p[P_RHOE], curved, table, shift,
-                                             p[at:at + CORNER_WIDTH])
+                                             p[P_CORNER:P_CORNER + CORNER_WIDTH])
         nky = mirror * nky
         dk = FAR if stk == OUTSIDE else sk - half_e
         rk = vx * nkx + vy * nky

@@ -19,11 +19,11 @@ from ..program import MotionProgram
 from ..units import MM_PER_M
 from . import model as m
 from .parameters import DynamicsParameters, WheelInertia, nominal_contact_force
-from .slot import mouth_corner
+from .slot import mouth_corner, path_depth
 
 #: Crank-angle samples of the nominal motion and path used for the set-up.
 SETUP_SAMPLES = 361
-#: Skip the foot-point solve on the far side of a curved section (:data:`.slot.FAR_SIDE`);
+#: Skip the foot-point solve on the far side of a curved section (:data:`.model.FAR_SIDE`);
 #: False reproduces the exact far-flank diagnostics (the motion is the same to the bit).
 FAR_SIDE_BOUND = True
 #: Crank rotation simulated past the pin's exit (alpha = +alpha0) when the mouth corner is
@@ -68,10 +68,10 @@ class Problem:
         p[m.P_CURVED] = 1.0 if curved else 0.0
         p[m.P_RHOP], p[m.P_RHOE] = rho_p, rho_e
         p[m.P_V0MIN] = params.min_impact_speed_m_s
-        p[m.P_CORNER:m.P_CORNER + m.CORNER_WIDTH] = mouth_corner(
-            program, params.mouth_corner, far_side=FAR_SIDE_BOUND)
-        p[m.P_CORNER_EXACT:m.P_CORNER_EXACT + m.CORNER_WIDTH] = mouth_corner(
-            program, params.mouth_corner)
+        p[m.P_CORNER:m.P_CORNER + m.CORNER_WIDTH] = mouth_corner(program, params.mouth_corner)
+        p[m.P_FARDEPTH] = path_depth(program)
+        p[m.P_FARLEVEL] = -max(0.25 * d.e, m.FAR_SIDE_MARGIN_M) if FAR_SIDE_BOUND \
+            else -math.inf
         if program.compensated:
             shift = program.shift_table
             p[m.P_SHIFT:m.P_SHIFT + shift.shape[1]] = shift[0]

@@ -59,27 +59,14 @@ MOUTH_TOLERANCE = 1e-12
 #: status of a flank query
 INSIDE = 0
 OUTSIDE = 1  #: pin centre beyond the mouth: no flank
-BOUND = 2  #: far from the flank: s is an upper bound (see FAR_SIDE), the normal its gradient
-#: The far-side bound is used below -max(e/4, this): far enough that the free-flight step
-#: limit never sees the difference at the lateral speeds of a pin in its slot. [m]
-FAR_SIDE_MARGIN_M = 5e-5
-
-#: FAR_SIDE: a pin on the far side of a curved section's path (the -y flank while the pin
-#: drives the +y one, and the other way round on exit) is a whole slot width away. There the
-#: foot-point solve is skipped when an upper bound of the penetration, py + (the path's
-#: lowest y below the axis) - e/2 or the mouth corner's exact value, is below
-#: -max(e/4, FAR_SIDE_MARGIN_M): the true penetration is below the bound, so there is no
-#: contact, and the bound (its rate the lateral speed) could at most make the free-flight
-#: step limit more cautious. Only the dynamics enables it (``corner[6]``); the contours, checks and
-#: helpers get the exact value.
+BOUND = 2  #: the dynamics' far-side bound (:mod:`.model`), not returned by flank_offset
 
 
 @njit(cache=True)
 def _corner(px: float, py: float, corner: np.ndarray) -> tuple[float, float, float, int]:
     """The mouth corner M = corner[1:3] seen from P: (r + e/2 - |M - P|, normal to M, status);
-    OUTSIDE when corner[0] (the switch) is off. ``corner``: [switch, M_x, M_y, r + e/2,
-    depth of the generating path below the axis, e, far-side skip level] (see
-    :func:`mouth_corner`)."""
+    OUTSIDE when corner[0] (the switch) is off. ``corner``: [switch, M_x, M_y, r + e/2]
+    (see :func:`mouth_corner`)."""
     if corner[0] < 0.5:
         return 0.0, 0.0, 1.0, OUTSIDE
     dx = corner[1] - px
@@ -109,15 +96,6 @@ def flank_offset(px: float, py: float, a: float, b: float, alpha0: float, alpha_
         if px > rho_e * (1.0 + MOUTH_TOLERANCE):
             return _corner(px, py, corner)
         return py, 0.0, 1.0, INSIDE
-    # the far side (see FAR_SIDE): the generating path never comes below y = -corner[4] on
-    # the curved section, so s <= py + corner[4] there (and s = py on the straight part);
-    # with the corner's exact value that bounds the penetration from above
-    if py + corner[4] - 0.5 * corner[5] < corner[6]:
-        cs, cnx, cny, cst = _corner(px, py, corner)
-        if cst == OUTSIDE or cs - 0.5 * corner[5] < corner[6]:
-            if cst == INSIDE and cs > py + corner[4]:
-                return cs, cnx, cny, BOUND
-            return py + corner[4], 0.0, 1.0, BOUND
     # radial first guess: rho(alpha) = |P|, alpha in [-alpha0, -alpha_p]
     rp = math.sqrt(px * px + py * py)
     cg = (a * a + b * b - rp * rp) / (2.0 * a * b)
@@ -161,23 +139,27 @@ def flank_offset(px: float, py: float, a: float, b: float, alpha0: float, alpha_
     return (px - x) * nx + (py - y) * ny, nx, ny, INSIDE
 
 
-def mouth_corner(program: MotionProgram, on: bool = True, far_side: bool = False) -> np.ndarray:
-    """The ``corner`` argument of :func:`flank_offset`: [switch, M_x, M_y, r + e/2, H, e,
-    skip level], M the +y flank's end point at the mouth (alpha = -alpha0) in the wheel frame,
-    H how far the flank's generating path may come below the slot axis on the curved section
-    (the compensation's shift e/2 - g0 plus the side test's round-off allowance). With
-    ``far_side`` the far-side bound of :data:`FAR_SIDE` is used below -max(e/4,
-    FAR_SIDE_MARGIN_M) (the dynamics); else never (-inf). [m]"""
-    from ..contour import PATH_SIDE_TOLERANCE, flank_points
+def mouth_corner(program: MotionProgram, on: bool = True) -> np.ndarray:
+    """The ``corner`` argument of :func:`flank_offset`: [switch, M_x, M_y, r + e/2], M the +y
+    flank's end point at the mouth (alpha = -alpha0) in the wheel frame. [m]"""
+    from ..contour import flank_points
 
     d = program.design
     with np.errstate(invalid="ignore", divide="ignore"):
         mx, my = flank_points(program, np.array([-d.alpha0]))[:, 0]
-    depth = (0.5 * d.e - d.entry_gap if program.compensated else 0.0) \
+    return np.array([1.0 if on else 0.0, float(mx), float(my), d.r + 0.5 * d.e])
+
+
+def path_depth(program: MotionProgram) -> float:
+    """How far the flank's generating path may come below the slot axis on the curved
+    section: the compensation's shift e/2 - g0 (0 uncompensated) plus twice the entry-path
+    side test's round-off allowance (the path itself stays at y >= 0, or the design is
+    refused). [m]"""
+    from ..contour import PATH_SIDE_TOLERANCE
+
+    d = program.design
+    return (0.5 * d.e - d.entry_gap if program.compensated else 0.0) \
         + 2.0 * PATH_SIDE_TOLERANCE * d.a
-    level = -max(0.25 * d.e, FAR_SIDE_MARGIN_M) if far_side else -math.inf
-    return np.array([1.0 if on else 0.0, float(mx), float(my), d.r + 0.5 * d.e, depth, d.e,
-                     level])
 
 
 def penetration(px: float, py: float, program: MotionProgram, *,
