@@ -77,8 +77,8 @@ EXPORTS: dict[str, dict[str, tuple[str, ...]]] = {
         "friction_coefficient": (F, F, F, F, F),
     },
     "genevakit.dynamics.slot": {
-        "flank_offset": (F, F, F, F, F, F, F, F, B, A2, A2, A1),
-        "contact_angles": (A1, A1, F, F, F, F, F, F, F, B, A2, A2, A1, F),
+        "flank_offset": (F, F, F, F, F, F, F, F, B, A2, B, A2, A1),
+        "contact_angles": (A1, A1, F, F, F, F, F, F, F, B, A2, B, A2, A1, F),
     },
     "genevakit.dynamics.model": {
         "rhs": (F, A1, F, A1, A2, A1, A1),

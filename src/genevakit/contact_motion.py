@@ -119,7 +119,8 @@ def solve_contact_angles(program: MotionProgram, alpha: Any) -> NDArray[np.float
     guess = np.ascontiguousarray(program.derivatives(al)[0])
     return np.asarray(contact_angles(al, guess, 1.0, d.a, d.b, d.alpha0, d.alpha_p, rho_p,
                                      rho_e, program.curved, program.path_table,
-                                     program.shift_table, mouth_corner(program), 0.5 * d.e))
+                                     program.compensated, program.shift_table,
+                                     mouth_corner(program), 0.5 * d.e))
 
 
 def contact_motion(program: MotionProgram, nodes: int = NODES) -> ContactMotion:

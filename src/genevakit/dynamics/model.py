@@ -147,10 +147,12 @@ def rhs(t: float, y: np.ndarray, v0: float, p: np.ndarray, table: np.ndarray,
                 elif cs > sk:
                     sk, nkx, nky = cs, cx / dist, cy / dist
         if stk < 0:
-            shift = p[P_SHIFT:P_SHIFT + SHIFT_WIDTH].reshape((1, SHIFT_WIDTH))
+            shifted = p[P_SHIFT + 1] > p[P_SHIFT]  # a compensated entry (else never read)
+            shift = p[P_SHIFT:P_SHIFT + SHIFT_WIDTH].reshape((1, SHIFT_WIDTH)) if shifted \
+                else table
             sk, nkx, nky, stk = flank_offset(px, yk, a, b, p[P_ALPHA0], p[P_ALPHAP],
-                                             p[P_RHOP], p[P_RHOE], curved, table, shift,
-                                             p[P_CORNER:P_CORNER + CORNER_WIDTH])
+                                             p[P_RHOP], p[P_RHOE], curved, table, shifted,
+                                             shift, p[P_CORNER:P_CORNER + CORNER_WIDTH])
         nky = mirror * nky
         dk = FAR if stk == OUTSIDE else sk - half_e
         rk = vx * nkx + vy * nky

@@ -80,14 +80,14 @@ def _corner(px: float, py: float, corner: np.ndarray) -> tuple[float, float, flo
 @njit(cache=True)
 def flank_offset(px: float, py: float, a: float, b: float, alpha0: float, alpha_p: float,
                  rho_p: float, rho_e: float, curved: bool, table: np.ndarray,
-                 shift: np.ndarray, corner: np.ndarray) -> tuple[float, float, float, int]:
+                 shifted: bool, shift: np.ndarray,
+                 corner: np.ndarray) -> tuple[float, float, float, int]:
     """Signed distance s of P from the flank's generating path along its normal, and the
     normal.
 
     Returns (s, nx, ny, status): s > 0 on the +y side; the +y-flank penetration is s - e/2.
-    ``table``: the curved section's law (:mod:`genevakit.pin_path`); ``shift``: the flank
-    shift h of a compensated entry (a law table; an uncompensated slot passes
-    :data:`genevakit.pin_path.EMPTY_TABLE`, whose interval is empty: never shifted);
+    ``table``: the curved section's law (:mod:`genevakit.pin_path`); ``shifted``: the entry
+    is compensated, ``shift`` the flank shift h (a law table; not read otherwise);
     ``corner``: [switch, M_x, M_y, r + e/2] of the +y flank's mouth corner. Beyond the mouth
     the corner's distance (see the module), or status OUTSIDE with the corner switched off.
     """
@@ -108,7 +108,6 @@ def flank_offset(px: float, py: float, a: float, b: float, alpha0: float, alpha_
         al = -alpha_p
     x = y = x1 = y1 = 0.0
     foot = al
-    shifted = shift[0, 1] > shift[0, 0]
     # one path_point call site (the kernel is inlined wherever it is called: a second site
     # would double the compile time of every caller); the extra pass evaluates the point of
     # the last update when Newton has not stopped by itself
@@ -170,12 +169,12 @@ def penetration(px: float, py: float, program: MotionProgram, *,
     d = program.design
     rho_p = math.sqrt(d.a**2 + d.b**2 - 2 * d.a * d.b * math.cos(d.alpha_p))
     rho_e = math.sqrt(d.a**2 + d.b**2 - 2 * d.a * d.b * math.cos(d.alpha0))
-    shift = program.shift_table
     mc = mouth_corner(program, corner)
     out = []
     for y in (py, -py):
         s, _, _, status = flank_offset(px, y, d.a, d.b, d.alpha0, d.alpha_p, rho_p, rho_e,
-                                       program.curved, program.path_table, shift, mc)
+                                       program.curved, program.path_table,
+                                       program.compensated, program.shift_table, mc)
         out.append(-math.inf if status == OUTSIDE else s - 0.5 * d.e)
     return out[0], out[1]
 
@@ -183,7 +182,7 @@ def penetration(px: float, py: float, program: MotionProgram, *,
 @njit(cache=True)
 def contact_angles(alpha: np.ndarray, beta_guess: np.ndarray, side: float, a: float, b: float,
                    alpha0: float, alpha_p: float, rho_p: float, rho_e: float, curved: bool,
-                   table: np.ndarray, shift: np.ndarray, corner: np.ndarray,
+                   table: np.ndarray, shifted: bool, shift: np.ndarray, corner: np.ndarray,
                    half_e: float) -> np.ndarray:
     """Wheel angles at which the pin (crank angles alpha) touches the flank ``side`` (+1:
     +y, -1: -y) with zero penetration: Newton on beta from ``beta_guess``. [rad]
@@ -205,7 +204,7 @@ def contact_angles(alpha: np.ndarray, beta_guess: np.ndarray, side: float, a: fl
             px = pfx * cb + pfy * sb
             py = -pfx * sb + pfy * cb
             s, nx, ny, _ = flank_offset(px, side * py, a, b, alpha0, alpha_p, rho_p, rho_e,
-                                        curved, table, shift, corner)
+                                        curved, table, shifted, shift, corner)
             ny = side * ny
             step = (s - half_e) / (nx * py - ny * px)
             beta -= step
