@@ -42,7 +42,8 @@ CAMPAIGN = settings(max_examples=CAMPAIGN_EXAMPLES, deadline=None, derandomize=P
 def design_keys(draw: st.DrawFn) -> dict[str, Any]:
     """Design-file keys over the whole valid space: z 3..48, a 10..2000 mm, b standard or off
     by -2..+1 %, pin radius up to 0.9 of the slot-bottom limit, clearance 0..r/2, junction
-    angle 0..alpha0 (right up to it: 1 - 1e-9), entry order 1..4, junction order 0..4."""
+    angle 0..alpha0 (right up to it: 1 - 1e-9), entry order 1..4, junction order 0..4, half of
+    them with a clearance-compensated entry (entry_gap_mm 0..e/2)."""
     z = draw(st.integers(3, 48))
     a = draw(st.floats(10.0, 2000.0))
     std = draw(st.booleans())
@@ -60,6 +61,8 @@ def design_keys(draw: st.DrawFn) -> dict[str, Any]:
                                 cad=dict(COARSE_CAD))
     if not std:
         keys["crank_radius_mm"] = b
+    if draw(st.booleans()):  # a clearance-compensated entry (issue 10), gap 0..e/2
+        keys["entry_gap_mm"] = draw(st.one_of(st.just(0.0), st.floats(0.0, 1.0))) * 0.5 * e
     return keys
 
 
