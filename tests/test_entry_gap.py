@@ -270,3 +270,19 @@ def test_the_release_angle_moves_the_pin_against_or_away_from_its_flank(sign):
     pos = res.penetration[0] if res.flank[0] > 0 else -abs(res.penetration[0])
     assert pos * 1e3 == pytest.approx(geometric, abs=2e-3)
     assert (pos > 0.0) == (sign < 0.0)
+
+
+def test_degenerate_compensations_found_by_the_campaign():
+    # the thorough property campaign found these: a subnormal clearance made e/2 - g0 a
+    # division by ~0 in the continuity check, a junction angle of 1e-238 a section too short
+    # to interpolate; a compensation of less than a picometre is none, a middle that short
+    # joins the curve
+    tiny = GenevaDesign(4, 10.0, 1.5533008588991066, 1e-323, 0.0, 1.0,
+                        crank_radius_mm=7.071067811865475, entry_gap_mm=0.0)
+    assert not tiny.compensated
+    Geneva.from_design(tiny).checks("combined")
+    short = GenevaDesign(3, 10.0, 0.5801270189221936, 0.2900635094610968, 1e-238, 1.0,
+                         entry_gap_mm=0.0)
+    cm = contact_motion(make_program(short, "combined"))
+    assert len(cm.sections) == 1
+    assert np.isfinite(cm.peak_acceleration())

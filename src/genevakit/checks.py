@@ -265,10 +265,10 @@ def _compensation_checks(program: MotionProgram, sc: SlotContours, own: NDArray[
                   "gap between the pin and its flank at the mouth equals entry_gap_mm",
                   measured_mm=float(own[0]) * MM_PER_M, designed_mm=d.entry_gap_mm)]
     # C4 at the junction: the flank shift and its first four derivatives vanish there,
-    # scaled by e/2 / (alpha0 - alpha_p)^k
+    # scaled by the shift's size e/2 - g0 over (alpha0 - alpha_p)^k
     span = d.alpha0 - d.alpha_p
     h = law_derivatives(program.shift_table, np.array([-d.alpha_p]))[:, 0]
-    rel = np.abs(h) * span ** np.arange(5) / (0.5 * d.e)
+    rel = np.abs(h) * span ** np.arange(5) / (0.5 * d.e - d.entry_gap)
     out.append(_check("entry_gap_continuity", float(rel.max()), "scaled",
                       CONTINUITY_TOLERANCE, "<=",
                       "the compensated flank joins the straight one C4 at the junction",

@@ -35,6 +35,8 @@ from .program import MotionProgram
 
 #: Chebyshev points per section.
 NODES = 48
+#: Narrowest section interpolated on its own. [rad]
+MIN_SECTION_RAD = 1e-6
 
 
 @dataclass(frozen=True, repr=False)
@@ -126,8 +128,10 @@ def solve_contact_angles(program: MotionProgram, alpha: Any) -> NDArray[np.float
 def contact_motion(program: MotionProgram, nodes: int = NODES) -> ContactMotion:
     """The contact motion of the driving flank over the entry half (see the module)."""
     d = program.design
-    edges = [-d.alpha0, -d.alpha_p, 0.0] if program.curved and d.alpha_p > 0.0 \
-        else [-d.alpha0, 0.0]
+    # the entry curve and the straight middle, each its own interpolant (the motion is only C4
+    # at the junction); a middle narrower than MIN_SECTION_RAD joins the curve
+    edges = [-d.alpha0, -d.alpha_p, 0.0] if program.curved and d.alpha_p > MIN_SECTION_RAD \
+        and d.alpha0 - d.alpha_p > MIN_SECTION_RAD else [-d.alpha0, 0.0]
     sections: list[tuple[float, float, NDArray[np.float64]]] = []
     x = np.cos(np.pi * (np.arange(nodes) + 0.5) / nodes)  # Chebyshev points of the 1st kind
     for lo, hi in zip(edges[:-1], edges[1:], strict=True):

@@ -40,6 +40,9 @@ MIN_PIN_RADIUS_FRACTION = 1e-4
 #: Crank speed range [rpm] and largest pin speed b omega1 [m/s] (ten times the fastest
 #: production indexers; the contact model and the solver are not made for more).
 MIN_CRANK_SPEED_RPM, MAX_CRANK_SPEED_RPM = 1e-3, 1e4
+#: A clearance compensation below this (e/2 - entry gap) is none (a subnormal clearance would
+#: otherwise divide by zero). [mm]
+MIN_COMPENSATION_MM = 1e-9
 MAX_PIN_SPEED_M_S = 100.0
 
 
@@ -199,8 +202,9 @@ class GenevaDesign:
 
     @property
     def compensated(self) -> bool:
-        """True when the combined slot's entry is clearance-compensated (entry gap < e/2)."""
-        return self.entry_gap_mm < 0.5 * self.clearance_mm
+        """True when the combined slot's entry is clearance-compensated: the entry gap is
+        below e/2 by more than MIN_COMPENSATION_MM (less is no compensation)."""
+        return 0.5 * self.clearance_mm - self.entry_gap_mm > MIN_COMPENSATION_MM
 
     @property
     def lam(self) -> float:
