@@ -25,9 +25,11 @@ compiled path kernels evaluate it as they evaluate beta. The gap at a pin-path p
 to first order in the slope of h, exactly at the mouth and at the junction (where h' = 0). The
 braking (-y) flank is its mirror image (one slot, two paths), so the exit is compensated on
 the braking flank in the same way. The far flank stands off by 2 y + g (y >= 0: the entry
-path's distance from the axis), so nothing interferes; what it costs is the slot width at the
-mouth, 2 (r + g0) + 2 y(-alpha0) instead of 2 (r + e/2) + 2 y(-alpha0), and a sensitivity to
-the locking play (README, "Impact-free engagement").
+path's distance from the axis), so with the wheel in place nothing interferes; but at the
+mouth of a design with b = a sin(pi/z) the path starts on the axis (y = 0), so the far gap
+there is g0 as well. What it costs is the slot width at the mouth, 2 (r + g0) + 2 y(-alpha0)
+instead of 2 (r + e/2) + 2 y(-alpha0), and a sensitivity to the locking play, on both sides
+for such a design (README, "Impact-free engagement").
 
 The classic slot (no curved section) is never compensated.
 """
