@@ -206,7 +206,7 @@ def test_the_contact_motion_of_a_zero_entry_gap_starts_at_rest():
 
 
 def test_an_uncompensated_slot_lags_by_half_the_clearance_at_the_mouth():
-    cm = contact_motion(make_program(STANDARD, "combined"))
+    cm = make_program(STANDARD, "combined").contact_motion()
     rho_e = STANDARD.entry_radius_mm * 1e-3
     assert cm.lag_at_mouth == pytest.approx(math.asin(0.5 * STANDARD.e / rho_e), rel=1e-6)
     assert abs(cm.entry_speed) > 1e-5  # the pin has to cross the gap first: not at rest

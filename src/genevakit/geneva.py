@@ -254,10 +254,8 @@ class Geneva:
     def contact_motion(self, kind: str = "combined") -> Any:
         """The wheel's motion while the pin rides its driving flank (rigid, with clearance):
         the lag behind the program (:mod:`genevakit.contact_motion`)."""
-        from .contact_motion import contact_motion
-
         return self._cached(("contact_motion", kind),
-                            lambda: contact_motion(self.program(kind)))
+                            lambda: self.program(kind).contact_motion())
 
     def anti_backlash(self, kind: str = "combined", margin: float = 0.1) -> Any:
         """The anti-backlash brake torque of the ``kind`` slot, confirmed by simulation

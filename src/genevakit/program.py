@@ -150,6 +150,13 @@ class MotionProgram:
         """The motion at n crank angles evenly spread over the engagement."""
         return self.at_crank_angle(np.linspace(-self.design.alpha0, self.design.alpha0, n))
 
+    def contact_motion(self) -> Any:
+        """The motion this program's slot implies with clearance: the wheel riding its
+        driving flank, and its lag behind the program (:mod:`genevakit.contact_motion`)."""
+        from .contact_motion import contact_motion
+
+        return contact_motion(self)
+
 
 class ClassicProgram(MotionProgram):
     """Straight radial slot: eq. (1)-(3), (7)-(11) over the whole engagement."""
