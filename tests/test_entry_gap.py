@@ -286,3 +286,21 @@ def test_degenerate_compensations_found_by_the_campaign():
     cm = contact_motion(make_program(short, "combined"))
     assert len(cm.sections) == 1
     assert np.isfinite(cm.peak_acceleration())
+
+
+def test_the_mouth_margins_against_the_play():
+    g = Geneva.from_design(STANDARD)
+    m = g.mouth_margins("combined")
+    # a standard design: the path starts on the axis, e/2 to either flank
+    assert m.driving_gap_mm == pytest.approx(0.05, abs=1e-6)
+    assert m.far_gap_mm == pytest.approx(0.05, abs=1e-6)
+    assert not m.ok  # the default running clearance 0.1 mm: 0.095 mm at the mouth
+    c = m.max_running_clearance_mm
+    tight = g.replace(**{"cad.running_clearance_mm": c * (1 - 1e-6)}).mouth_margins()
+    loose = g.replace(**{"cad.running_clearance_mm": c * (1 + 1e-6)}).mouth_margins()
+    assert tight.ok and not loose.ok
+    assert tight.play.lateral_at_mouth_mm == pytest.approx(0.05, rel=1e-5)
+    zero = Geneva.from_design(COMPENSATED).mouth_margins()
+    assert zero.driving_gap_mm == 0.0 and zero.far_gap_mm == 0.0
+    assert zero.max_running_clearance_mm == 0.0
+    assert "interference" in zero.format()

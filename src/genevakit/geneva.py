@@ -15,6 +15,7 @@ in the tables); results are SI inside with the unit in every name.
 from __future__ import annotations
 
 import html
+import math
 import os
 from collections.abc import Callable, Mapping
 from pathlib import Path
@@ -272,6 +273,19 @@ class Geneva:
 
         wheel = self.wheel(kind)
         return locking_play(self.design, wheel.lock_radius_mm - wheel.locking_disc_radius_mm)
+
+    def mouth_margins(self, kind: str = "combined") -> Any:
+        """The locking play against the pin's gaps at the mouth on entry (to the driving and
+        the far flank, from the slot contours): :class:`genevakit.locking_play.MouthMargins`."""
+        from .locking_play import MouthMargins
+
+        sc = self.contours(kind)
+        r = self.design.r
+        pin = sc.entry_path[:, 0]
+        # (to the nanometre: a compensated mouth's zero gap is zero, not -5e-14 mm)
+        drive = round((math.dist(sc.flank_pos[:, 0], pin) - r) * 1e3, 6)
+        far = round((math.dist(sc.flank_neg[:, 0], pin) - r) * 1e3, 6)
+        return MouthMargins(self.locking_play(kind), drive, far)
 
     def peaks(self, kind: str = "combined") -> MotionPeaks:
         """Peak speed, acceleration and jerk of the motion program, and entry/exit values."""

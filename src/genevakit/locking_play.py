@@ -33,6 +33,13 @@ class LockingPlay:
     angle_rad: float  #: theta_p: the wheel stands within +-theta_p of its hold angle [rad]
     running_clearance_mm: float  #: c: locking arc radius minus locking disc radius [mm]
     lateral_at_mouth_mm: float  #: rho_e theta_p: the pin's sideways offset at entry [mm]
+    center_distance_mm: float  #: a [mm]
+    entry_radius_mm: float  #: rho_e, the pin's distance from the wheel axis at entry [mm]
+
+    def running_clearance_for(self, lateral_mm: float) -> float:
+        """The running clearance whose play moves the pin ``lateral_mm`` at the mouth. [mm]"""
+        theta = max(lateral_mm, 0.0) / self.entry_radius_mm
+        return 2.0 * self.center_distance_mm * math.sin(0.5 * theta)
 
     @property
     def angle_deg(self) -> float:
@@ -44,6 +51,7 @@ class LockingPlay:
                 "lateral_at_mouth_mm": self.lateral_at_mouth_mm}
 
 
+
 def locking_play(design: GenevaDesign, running_clearance_mm: float) -> LockingPlay:
     """The play of a wheel whose locking arc is ``running_clearance_mm`` larger in radius than
     the locking disc (see the module)."""
@@ -53,4 +61,40 @@ def locking_play(design: GenevaDesign, running_clearance_mm: float) -> LockingPl
         raise ParameterError("running_clearance_mm", running_clearance_mm,
                              f"a clearance in [0, 2a = {2 * a:g}) mm")
     theta = 2.0 * math.asin(c / (2.0 * a))
-    return LockingPlay(theta, c, design.entry_radius_mm * theta)
+    return LockingPlay(theta, c, design.entry_radius_mm * theta, a, design.entry_radius_mm)
+
+
+@dataclass(frozen=True)
+class MouthMargins:
+    """The locking play against the gaps the pin has at the mouth when it enters. [mm]"""
+
+    play: LockingPlay
+    driving_gap_mm: float  #: to the driving flank (the wheel turned back closes it)
+    far_gap_mm: float  #: to the far flank (the wheel turned ahead closes it)
+
+    @property
+    def ok(self) -> bool:
+        """The pin cannot meet a flank with interference anywhere within the play."""
+        return self.play.lateral_at_mouth_mm <= min(self.driving_gap_mm, self.far_gap_mm)
+
+    @property
+    def max_running_clearance_mm(self) -> float:
+        """The largest running clearance whose play stays within both gaps. [mm]"""
+        return self.play.running_clearance_for(min(self.driving_gap_mm, self.far_gap_mm))
+
+    def format(self) -> str:
+        p = self.play
+        head = (f"locking play: +-{p.angle_deg:.4g} deg (running clearance "
+                f"{p.running_clearance_mm:g} mm) moves the pin {p.lateral_at_mouth_mm:.4g} mm "
+                f"sideways at the mouth, where it has {self.driving_gap_mm:.4g} mm to its "
+                f"driving flank and {self.far_gap_mm:.4g} mm to the far one")
+        if self.ok:
+            return head + ": within both"
+        return (head + ": released off its hold angle by the play the pin can meet a flank "
+                f"with interference (README, 'Impact-free engagement'); a running clearance "
+                f"<= {self.max_running_clearance_mm:.3g} mm keeps it within")
+
+    def to_dict(self) -> dict[str, Any]:
+        return {**self.play.to_dict(), "driving_gap_mm": self.driving_gap_mm,
+                "far_gap_mm": self.far_gap_mm, "within": self.ok,
+                "max_running_clearance_mm": self.max_running_clearance_mm}

@@ -57,6 +57,7 @@ def run(args: argparse.Namespace) -> int:
     with output_set(args.out, "cad", **design_stamp(args.file)) as out:
         _write(g, model, report, out.path, args, alpha)
     print(report.format())
+    print(g.mouth_margins(args.design).format())
     if not report.passed:
         for note in g.design.notes:  # the design's own explanation, e.g. a rounded b
             print(f"  note: {note}")
@@ -102,6 +103,7 @@ def _write(g: Any, model: Any, report: Any, out: Path, args: argparse.Namespace,
         "model": model.to_dict(),
         "wheel_mass_properties": mass.to_dict(),
         "checks": report.to_dict(),
+        "locking_play": g.mouth_margins(args.design).to_dict(),
         "files": [p.name for p in written],
     }
     write_json(out / "checks.json", summary)
