@@ -24,7 +24,7 @@ from genevakit.pin_path import EMPTY_TABLE, law_table
 table = law_table(np.array([-1.2, -0.2]), np.array([[-0.3, 0.0, 0.0, 0.5, -0.2]]))
 corner = np.array([1.0, 0.28, 0.012, 0.012])
 print(repr(flank_offset(0.25, 0.013, 0.3, 0.0927, 1.2, 0.2, 0.21, 0.28, True, table,
-                        False, EMPTY_TABLE, corner)[0]))
+                        False, EMPTY_TABLE, corner, 0)[0]))
 """
 
 

@@ -77,7 +77,7 @@ EXPORTS: dict[str, dict[str, tuple[str, ...]]] = {
         "friction_coefficient": (F, F, F, F, F),
     },
     "genevakit.dynamics.slot": {
-        "flank_offset": (F, F, F, F, F, F, F, F, B, A2, B, A2, A1),
+        "flank_offset": (F, F, F, F, F, F, F, F, B, A2, B, A2, A1, I),
         "contact_angles": (A1, A1, F, F, F, F, F, F, F, B, A2, B, A2, A1, F),
     },
     "genevakit.dynamics.model": {

@@ -152,7 +152,7 @@ def rhs(t: float, y: np.ndarray, v0: float, p: np.ndarray, table: np.ndarray,
                 else table
             sk, nkx, nky, stk = flank_offset(px, yk, a, b, p[P_ALPHA0], p[P_ALPHAP],
                                              p[P_RHOP], p[P_RHOE], curved, table, shifted,
-                                             shift, p[P_CORNER:P_CORNER + CORNER_WIDTH])
+                                             shift, p, P_CORNER)
         nky = mirror * nky
         dk = FAR if stk == OUTSIDE else sk - half_e
         rk = vx * nkx + vy * nky

@@ -63,38 +63,40 @@ BOUND = 2  #: the dynamics' far-side bound (:mod:`.model`), not returned by flan
 
 
 @njit(cache=True)
-def _corner(px: float, py: float, corner: np.ndarray) -> tuple[float, float, float, int]:
-    """The mouth corner M = corner[1:3] seen from P: (r + e/2 - |M - P|, normal to M, status);
-    OUTSIDE when corner[0] (the switch) is off. ``corner``: [switch, M_x, M_y, r + e/2]
-    (see :func:`mouth_corner`)."""
-    if corner[0] < 0.5:
+def _corner(px: float, py: float, corner: np.ndarray,
+            at: int) -> tuple[float, float, float, int]:
+    """The mouth corner M seen from P: (r + e/2 - |M - P|, normal to M, status); OUTSIDE when
+    the switch is off. ``corner[at:at + 4]``: [switch, M_x, M_y, r + e/2] (see
+    :func:`mouth_corner`; an offset into a longer array spares the dynamics a slice)."""
+    if corner[at] < 0.5:
         return 0.0, 0.0, 1.0, OUTSIDE
-    dx = corner[1] - px
-    dy = corner[2] - py
+    dx = corner[at + 1] - px
+    dy = corner[at + 2] - py
     dist = math.sqrt(dx * dx + dy * dy)
     if dist == 0.0:
-        return corner[3], 0.0, 1.0, INSIDE
-    return corner[3] - dist, dx / dist, dy / dist, INSIDE
+        return corner[at + 3], 0.0, 1.0, INSIDE
+    return corner[at + 3] - dist, dx / dist, dy / dist, INSIDE
 
 
 @njit(cache=True)
 def flank_offset(px: float, py: float, a: float, b: float, alpha0: float, alpha_p: float,
                  rho_p: float, rho_e: float, curved: bool, table: np.ndarray,
-                 shifted: bool, shift: np.ndarray,
-                 corner: np.ndarray) -> tuple[float, float, float, int]:
+                 shifted: bool, shift: np.ndarray, corner: np.ndarray,
+                 at: int) -> tuple[float, float, float, int]:
     """Signed distance s of P from the flank's generating path along its normal, and the
     normal.
 
     Returns (s, nx, ny, status): s > 0 on the +y side; the +y-flank penetration is s - e/2.
     ``table``: the curved section's law (:mod:`genevakit.pin_path`); ``shifted``: the entry
     is compensated, ``shift`` the flank shift h (a law table; not read otherwise);
-    ``corner``: [switch, M_x, M_y, r + e/2] of the +y flank's mouth corner. Beyond the mouth
+    ``corner[at:at + 4]``: [switch, M_x, M_y, r + e/2] of the +y flank's mouth corner. Beyond
+    the mouth
     the corner's distance (see the module), or status OUTSIDE with the corner switched off.
     """
     if not curved or px <= rho_p:
         # straight section psi = 0, continued beyond the bottom: C = (x, 0), n = (0, 1)
         if px > rho_e * (1.0 + MOUTH_TOLERANCE):
-            return _corner(px, py, corner)
+            return _corner(px, py, corner, at)
         return py, 0.0, 1.0, INSIDE
     # radial first guess: rho(alpha) = |P|, alpha in [-alpha0, -alpha_p]
     rp = math.sqrt(px * px + py * py)
@@ -129,7 +131,7 @@ def flank_offset(px: float, py: float, a: float, b: float, alpha0: float, alpha_
         al = foot
     # where the foot point lies: from the Newton estimate, accurate to ~step^2
     if foot < -alpha0 * (1.0 + MOUTH_TOLERANCE):
-        return _corner(px, py, corner)
+        return _corner(px, py, corner, at)
     if foot > -alpha_p:  # numerically on the straight side of the junction
         return py, 0.0, 1.0, INSIDE
     norm = math.sqrt(x1 * x1 + y1 * y1)
@@ -174,7 +176,7 @@ def penetration(px: float, py: float, program: MotionProgram, *,
     for y in (py, -py):
         s, _, _, status = flank_offset(px, y, d.a, d.b, d.alpha0, d.alpha_p, rho_p, rho_e,
                                        program.curved, program.path_table,
-                                       program.compensated, program.shift_table, mc)
+                                       program.compensated, program.shift_table, mc, 0)
         out.append(-math.inf if status == OUTSIDE else s - 0.5 * d.e)
     return out[0], out[1]
 
@@ -204,7 +206,7 @@ def contact_angles(alpha: np.ndarray, beta_guess: np.ndarray, side: float, a: fl
             px = pfx * cb + pfy * sb
             py = -pfx * sb + pfy * cb
             s, nx, ny, _ = flank_offset(px, side * py, a, b, alpha0, alpha_p, rho_p, rho_e,
-                                        curved, table, shifted, shift, corner)
+                                        curved, table, shifted, shift, corner, 0)
             ny = side * ny
             step = (s - half_e) / (nx * py - ny * px)
             beta -= step

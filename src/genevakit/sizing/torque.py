@@ -168,7 +168,7 @@ def kinetostatic(design: GenevaDesign, program: MotionProgram, params: DynamicsP
         s = flank[i]
         dist, nx, ny, status = flank_offset(pw[0, i], s * pw[1, i], d.a, d.b, d.alpha0,
                                             d.alpha_p, rho_p, rho_e, curved, law_table,
-                                            program.compensated, shift, corner)
+                                            program.compensated, shift, corner, 0)
         if status == OUTSIDE:
             nx, ny, dist = 0.0, 1.0, s * pw[1, i]
         normal[:, i] = (nx, s * ny)
