@@ -90,8 +90,8 @@ def flank_offset(px: float, py: float, a: float, b: float, alpha0: float, alpha_
     ``table``: the curved section's law (:mod:`genevakit.pin_path`); ``shifted``: the entry
     is compensated, ``shift`` the flank shift h (a law table; not read otherwise);
     ``corner[at:at + 4]``: [switch, M_x, M_y, r + e/2] of the +y flank's mouth corner. Beyond
-    the mouth
-    the corner's distance (see the module), or status OUTSIDE with the corner switched off.
+    the mouth the corner's distance (see the module), or status OUTSIDE with the corner
+    switched off.
     """
     if not curved or px <= rho_p:
         # straight section psi = 0, continued beyond the bottom: C = (x, 0), n = (0, 1)
