@@ -183,13 +183,20 @@ def flank_path_points(alpha: np.ndarray, a: float, b: float, alpha_p: float, cur
         if curved and al < -alpha_p:
             h, h1, h2, _, _ = law_derivative(shift, al)
             x, y, x1, y1, x2, y2 = shifted_point(x, y, x1, y1, x2, y2, h, h1, h2)
-        out[0, 0, i] = x
-        out[0, 1, i] = y
-        out[1, 0, i] = x1
-        out[1, 1, i] = y1
-        out[2, 0, i] = x2
-        out[2, 1, i] = y2
+        _store(out, i, x, y, x1, y1, x2, y2)
     return out
+
+
+@njit(cache=True)
+def _store(out: np.ndarray, i: int, x: float, y: float, x1: float, y1: float, x2: float,
+           y2: float) -> None:
+    """Point i of a (3, 2, n) path array: the point and its first two derivatives."""
+    out[0, 0, i] = x
+    out[0, 1, i] = y
+    out[1, 0, i] = x1
+    out[1, 1, i] = y1
+    out[2, 0, i] = x2
+    out[2, 1, i] = y2
 
 
 @njit(cache=True)
@@ -201,12 +208,7 @@ def path_points(alpha: np.ndarray, a: float, b: float, alpha_p: float, curved: b
     out = np.empty((3, 2, n))
     for i in range(n):
         x, y, x1, y1, x2, y2 = path_point(alpha[i], a, b, alpha_p, curved, table)
-        out[0, 0, i] = x
-        out[0, 1, i] = y
-        out[1, 0, i] = x1
-        out[1, 1, i] = y1
-        out[2, 0, i] = x2
-        out[2, 1, i] = y2
+        _store(out, i, x, y, x1, y1, x2, y2)
     return out
 
 

@@ -41,7 +41,7 @@ import numpy as np
 from .._kernels import njit  # the AOT module or numba's JIT: see _kernels
 from .contact import elastic_energy, elastic_force, normal_force, step
 from .friction import friction_coefficient
-from .slot import BOUND, INSIDE, MOUTH_TOLERANCE, OUTSIDE, flank_offset
+from .slot import BOUND, INSIDE, MOUTH_TOLERANCE, OUTSIDE, _corner, flank_offset
 
 # --- layout of the parameter vector p -----------------------------------------------------
 P_A, P_B, P_R, P_E, P_ALPHA0, P_ALPHAP, P_OMEGA1, P_J = 0, 1, 2, 3, 4, 5, 6, 7
@@ -137,15 +137,13 @@ def rhs(t: float, y: np.ndarray, v0: float, p: np.ndarray, table: np.ndarray,
             sk, nkx, nky, stk = yk, 0.0, 1.0, INSIDE
         elif it < 2 and yk + p[P_FARDEPTH] - half_e < p[P_FARLEVEL]:
             sk, nkx, nky, stk = yk + p[P_FARDEPTH], 0.0, 1.0, BOUND  # FAR_SIDE
-            if p[P_CORNER] > 0.5:  # beyond the mouth the corner's exact value may be larger
-                cx = p[P_CORNER + 1] - px
-                cy = p[P_CORNER + 2] - yk
-                dist = math.sqrt(cx * cx + cy * cy)
-                cs = p[P_CORNER + 3] - dist
+            # beyond the mouth the corner's exact value may be larger
+            cs, cnx, cny, cst = _corner(px, yk, p, P_CORNER)
+            if cst == INSIDE:
                 if cs - half_e >= p[P_FARLEVEL]:
                     stk = -1  # near the corner: solve
                 elif cs > sk:
-                    sk, nkx, nky = cs, cx / dist, cy / dist
+                    sk, nkx, nky = cs, cnx, cny
         if stk < 0:
             shifted = p[P_SHIFT + 1] > p[P_SHIFT]  # a compensated entry (else never read)
             shift = p[P_SHIFT:P_SHIFT + SHIFT_WIDTH].reshape((1, SHIFT_WIDTH)) if shifted \

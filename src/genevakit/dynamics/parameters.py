@@ -277,18 +277,14 @@ class DynamicsParameters:
         _number("viscous_torque_N_m_s", self.viscous_torque_N_m_s, nonneg=True)
         _number("resisting_speed_rad_s", self.resisting_speed_rad_s, positive=True)
         _number("brake_torque_N_m", self.brake_torque_N_m, nonneg=True)
-        rel = _number("release_angle_deg", self.release_angle_deg)
-        if abs(rel) > MAX_RELEASE_ANGLE_DEG:
-            raise ParameterError("release_angle_deg", self.release_angle_deg,
-                                 f"an angle in [-{MAX_RELEASE_ANGLE_DEG:g}, "
-                                 f"{MAX_RELEASE_ANGLE_DEG:g}] deg (a locking play; a larger "
-                                 f"offset is a wrongly assembled wheel)")
-        speed = _number("release_speed_rad_s", self.release_speed_rad_s)
-        if abs(speed) > MAX_RELEASE_SPEED_RAD_S:
-            raise ParameterError("release_speed_rad_s", self.release_speed_rad_s,
-                                 f"a speed in [-{MAX_RELEASE_SPEED_RAD_S:g}, "
-                                 f"{MAX_RELEASE_SPEED_RAD_S:g}] rad/s (a wheel rattling in "
-                                 f"its lock)")
+        for name, limit, what in (
+                ("release_angle_deg", MAX_RELEASE_ANGLE_DEG,
+                 "an angle in [-{0:g}, {0:g}] deg (a locking play; a larger offset is a "
+                 "wrongly assembled wheel)"),
+                ("release_speed_rad_s", MAX_RELEASE_SPEED_RAD_S,
+                 "a speed in [-{0:g}, {0:g}] rad/s (a wheel rattling in its lock)")):
+            if abs(_number(name, getattr(self, name))) > limit:
+                raise ParameterError(name, getattr(self, name), what.format(limit))
         tol = _number("tolerance", self.tolerance, positive=True)
         if not 1e-13 <= tol <= 1e-1:
             raise ParameterError("tolerance", self.tolerance, "a number in [1e-13, 0.1]")
