@@ -111,3 +111,35 @@ def test_sample_curve_chord_error_remeasured() -> None:
 
 def test_polygon_of_disc_contains_its_centre() -> None:
     assert disc(3.0).polygon().contains(Point(0.0, 0.0))
+
+
+def test_invariant_integrals_closed_forms() -> None:
+    """The rotation-invariant [A, J] of arcs and chords in closed form, against a full offset
+    circle (A = pi R^2, J = pi R^4 / 2 + pi R^2 |c|^2, parallel axis), against Gauss-Legendre
+    quadrature of the 1-forms on arbitrary arcs, and the z-fold sum of a rotated chain."""
+    from genevakit.cad.geometry import invariant_integrals
+
+    r, c = 7.0, (3.0, -5.0)
+    a, j = invariant_integrals(circle(c, r))
+    assert a == pytest.approx(math.pi * r * r, rel=RTOL_EXACT)
+    assert j == pytest.approx(0.5 * math.pi * r**4 + math.pi * r * r * (c[0]**2 + c[1]**2),
+                              rel=RTOL_EXACT)
+    x, w = np.polynomial.legendre.leggauss(60)
+    rng = np.random.default_rng(7)
+    for _ in range(20):
+        cx, cy, rr = rng.uniform(-50, 50), rng.uniform(-50, 50), rng.uniform(0.5, 40)
+        t0, sweep = rng.uniform(-4, 4), rng.uniform(-2 * math.pi, 2 * math.pi)
+        t = t0 + 0.5 * sweep * (x + 1.0)
+        px, py = cx + rr * np.cos(t), cy + rr * np.sin(t)
+        form = (px * rr * np.cos(t) + py * rr * np.sin(t)) * 0.5 * sweep * w
+        ref = [0.5 * form.sum(), 0.25 * ((px * px + py * py) * form).sum()]
+        got = invariant_integrals(Arc((cx, cy), rr, t0, sweep))
+        scale = [abs(form).sum(), (abs(form) * (px * px + py * py)).sum()]
+        assert abs(got[0] - ref[0]) <= 1e-13 * scale[0]
+        assert abs(got[1] - ref[1]) <= 1e-13 * scale[1]
+    # a square of side s centred at the origin as four rotated copies of one edge
+    s = 4.0
+    edge = Line((s / 2, -s / 2), (s / 2, s / 2))
+    a1, j1 = 4 * invariant_integrals(edge)
+    assert a1 == pytest.approx(s * s, rel=RTOL_EXACT)
+    assert j1 == pytest.approx(s**4 / 6.0, rel=RTOL_EXACT)

@@ -251,3 +251,45 @@ def test_the_wheels_j_is_the_limit_of_the_drawn_parts(changes) -> None:
     rng = _pitch(d, prog, prm).flank_range
     a, b = _flank_invariants(prog, *rng, nodes=24), _flank_invariants(prog, *rng)
     assert a == pytest.approx(b, rel=1e-8)
+
+
+@pytest.mark.parametrize("changes", [{}, {"entry_gap_mm": 0.0}, {"junction_angle_deg": 20.0},
+                                     {"slots": 6, "junction_angle_deg": 4.0}],
+                         ids=["default", "compensated", "alpha_p 20", "z 6"])
+def test_nearest_point_of_the_flank_against_a_bounded_minimisation(changes) -> None:
+    # the locking arc's radius comes from the distance of its centre to the curved flank:
+    # found on the flank's interpolant and refined on the exact curve, it must equal the
+    # minimum scipy's bounded search finds on the exact curve, and the returned nodes are
+    # the flank at the quadrature's Chebyshev points
+    import math
+
+    from scipy.optimize import minimize_scalar
+
+    from genevakit import Geneva
+    from genevakit.cad.wheel import (
+        FLANK_NODES,
+        _flank_fn,
+        _nearest_on_flank,
+        _quadrature_matrices,
+    )
+
+    g = Geneva.from_file(Path(__file__).resolve().parents[1] / "examples"
+                         / "paper_packinghouse.toml")
+    g = g.replace(**changes) if changes else g
+    d, prog = g.design, g.program("combined")
+    fn = _flank_fn(prog)
+    s0, s1 = d.alpha_p, d.alpha0
+    a, z = d.center_distance_mm, d.slots
+    for point in (np.array([a * math.cos(math.pi / z), a * math.sin(math.pi / z)]),
+                  np.array([0.5 * a, 0.3 * a]), np.array([2.0 * a, -a])):
+        got, nodes = _nearest_on_flank(prog, s0, s1, point)
+
+        def dist(s: float, point: np.ndarray = point) -> float:
+            return float(np.hypot(*(fn(np.array([-s]))[0] - point)))
+
+        ref = minimize_scalar(dist, bounds=(s0, s1), method="bounded",
+                              options={"xatol": 1e-12})
+        want = min(ref.fun, dist(s0), dist(s1))
+        assert got == pytest.approx(want, abs=1e-9)
+        x = _quadrature_matrices(FLANK_NODES)[0]
+        assert np.array_equal(nodes, fn(-(0.5 * (s0 + s1) + 0.5 * (s1 - s0) * x)))

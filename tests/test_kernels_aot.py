@@ -194,7 +194,7 @@ def test_every_public_kernel_is_exported_with_its_types():
     ("f8[:,::1]", [np.zeros((2, 3))], [np.zeros((3, 2)).T, np.zeros(3)]),
 ])
 def test_argument_checks_take_exactly_the_exported_types(spec, good, bad):
-    check = _kernels._check(spec)
+    check = _kernels._checker((spec,))
     assert all(check(x) for x in good)
     assert not any(check(x) for x in bad)
     readonly = np.zeros((2, 3) if spec.count(":") > 1 else 3)

@@ -31,7 +31,7 @@ import os
 import platform
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
@@ -177,18 +177,31 @@ def _jit(py_func: Callable[..., Any], options: dict[str, Any]) -> Any:
 _F8 = np.dtype(np.float64)
 
 
-def _check(spec: str) -> Callable[[Any], bool]:
-    """Whether an argument has exactly the exported type ``spec`` (no conversion)."""
-    if spec == F:
-        return lambda x: isinstance(x, float)  # float and np.float64
-    if spec == I:
-        return lambda x: type(x) is int or type(x) is np.int64
-    if spec == B:
-        return lambda x: type(x) is bool or type(x) is np.bool_
-    ndim = spec.count(":") - spec.count("::1")
-    contiguous = spec.endswith("::1]")
-    return lambda x: (type(x) is np.ndarray and x.dtype == _F8 and x.ndim == ndim
-                      and x.flags.writeable and (x.flags.c_contiguous or not contiguous))
+def _checker(spec: tuple[str, ...]) -> Callable[..., bool]:
+    """Whether arguments have exactly the exported types ``spec`` (no conversion): one
+    generated expression per signature (a loop over per-argument checks cost ~3 us for 15
+    arguments, a fifth of a short kernel call)."""
+    terms = []
+    for k, s in enumerate(spec):
+        x = f"a{k}"
+        if s == F:
+            terms.append(f"isinstance({x}, float)")  # float and np.float64
+        elif s == I:
+            terms.append(f"(type({x}) is int or type({x}) is int64)")
+        elif s == B:
+            terms.append(f"(type({x}) is bool or type({x}) is bool_)")
+        else:
+            ndim = s.count(":") - s.count("::1")
+            flags = (f"{x}.flags.writeable and {x}.flags.c_contiguous" if s.endswith("::1]")
+                     else f"{x}.flags.writeable")
+            terms.append(f"(type({x}) is ndarray and ({x}.dtype is F8 or {x}.dtype == F8) "
+                         f"and {x}.ndim == {ndim} and {flags})")
+    names = ", ".join(f"a{k}" for k in range(len(spec)))
+    code = f"def check({names}):\n    return {' and '.join(terms) or 'True'}\n"
+    scope: dict[str, Any] = {"ndarray": np.ndarray, "F8": _F8, "int64": np.int64,
+                             "bool_": np.bool_}
+    exec(compile(code, f"<genevakit kernel check {spec}>", "exec"), scope)  # noqa: S102
+    return cast(Callable[..., bool], scope["check"])
 
 
 class Kernel:
@@ -202,7 +215,8 @@ class Kernel:
         self.py_func = py_func
         self.targetoptions = options  # numba's inliner reads it (inline="always")
         self._aot = aot
-        self._checks = tuple(_check(s) for s in spec)
+        self._nargs = len(spec)
+        self._check = _checker(spec)
         self._defaults = py_func.__defaults__ or ()
         self._dispatcher: Any = None
 
@@ -223,10 +237,10 @@ class Kernel:
     def __call__(self, *args: Any, **kwargs: Any) -> Any:
         aot = self._aot
         if aot is not None and not kwargs:
-            n = len(self._checks)
+            n = self._nargs
             if len(args) < n and len(args) + len(self._defaults) >= n:
                 args = args + self._defaults[len(args) - n:]
-            if len(args) == n and all(c(a) for c, a in zip(self._checks, args, strict=True)):
+            if len(args) == n and self._check(*args):
                 return aot(*args)
         return self.dispatcher(*args, **kwargs)
 

@@ -101,16 +101,23 @@ class PolynomialLaw:
     """The entry-section law beta(alpha) = -beta0 + sum_k C_k (alpha + alpha0)^k.
 
     ``coefficients`` holds C_0..C_N (raw, alpha in radians; C_0 = -beta0). ``source`` is
-    "solved" or "given". ``residuals`` re-evaluate every boundary condition requested.
+    "solved" or "given". :attr:`residuals` re-evaluate every boundary condition requested
+    (on first access).
     """
 
     design: GenevaDesign
     entry_order: int
     junction_order: int
     coefficients: tuple[float, ...]
-    residuals: tuple[BoundaryResidual, ...]
     source: str
     condition_number: float = float("nan")
+
+    @functools.cached_property
+    def residuals(self) -> tuple[BoundaryResidual, ...]:
+        """Every boundary condition, re-evaluated from the raw coefficients C_k
+        (:func:`_residuals`, independent of the path kernel)."""
+        return _residuals(np.asarray(self.coefficients), self.design, self.entry_order,
+                          self.junction_order)
 
     @property
     def degree(self) -> int:
@@ -294,8 +301,7 @@ def synthesize(design: GenevaDesign, entry_order: int = 2,
     coeffs = np.zeros(m + q + 2)
     coeffs[0] = -design.beta0
     coeffs[m + 1:] = d / length**powers
-    return PolynomialLaw(design, m, q, tuple(float(c) for c in coeffs),
-                         _residuals(coeffs, design, m, q), "solved", cond)
+    return PolynomialLaw(design, m, q, tuple(float(c) for c in coeffs), "solved", cond)
 
 
 def from_coefficients(design: GenevaDesign, coefficients: Mapping[int, float] | Any,
@@ -330,4 +336,4 @@ def from_coefficients(design: GenevaDesign, coefficients: Mapping[int, float] | 
     for k, v in coefficients.items():
         coeffs[k] = float(v)
     return PolynomialLaw(design, entry_order, junction_order, tuple(float(c) for c in coeffs),
-                         _residuals(coeffs, design, entry_order, junction_order), "given")
+                         "given")

@@ -75,17 +75,31 @@ def invariant_integrals(item: Primitive) -> NDArray[np.float64]:
     r"""[A, J] of a primitive by Green's theorem with rotation-invariant 1-forms:
     :math:`A = \tfrac12\int x\,dy - y\,dx`, :math:`J = \tfrac14\int (x^2 + y^2)(x\,dy -
     y\,dx)`, so that a loop made of z rotated copies of a chain has z times the chain's
-    values (the exterior derivatives are dA and r^2 dA). [mm^2, mm^4]"""
+    values (the exterior derivatives are dA and r^2 dA). Closed forms: on a chord, and on an
+    arc with centre c, radius R, angles t0..t1 (sweep D), where x dy - y dx = (R^2 + R u) dt
+    and x^2 + y^2 = |c|^2 + R^2 + 2 R u with u = c_x cos t + c_y sin t:
+
+    .. math:: A = \tfrac12 (R^2 D + R U), \quad
+              J = \tfrac14 ((|c|^2 + R^2) R^2 D + R (|c|^2 + 3 R^2) U + 2 R^2 V),
+
+    :math:`U = \int u\,dt`, :math:`V = \int u^2\,dt`. [mm^2, mm^4]"""
     if isinstance(item, Arc):
-        n = max(1, math.ceil(abs(item.sweep) / _ARC_PIECE))
         cx, cy, r = item.center[0], item.center[1], item.radius
-        dt = item.sweep / n
-        t = (item.start_angle + dt * np.arange(n)[:, None] + dt * _GL_X[None, :]).ravel()
-        w = np.tile(_GL_W, n) * dt
-        x = cx + r * np.cos(t)
-        y = cy + r * np.sin(t)
-        form = (x * r * np.cos(t) + y * r * np.sin(t)) * w  # x dy - y dx
-        return np.array([0.5 * form.sum(), 0.25 * ((x * x + y * y) * form).sum()])
+        t0, dt = item.start_angle, item.sweep
+        t1 = t0 + dt
+        s0, c0, s1, c1 = math.sin(t0), math.cos(t0), math.sin(t1), math.cos(t1)
+        u = cx * (s1 - s0) - cy * (c1 - c0)
+        q = 0.25 * (math.sin(2.0 * t1) - math.sin(2.0 * t0))  # int cos^2 - D/2
+        v = cx * cx * (0.5 * dt + q) + cy * cy * (0.5 * dt - q) + cx * cy * (s1 * s1 - s0 * s0)
+        c2, r2 = cx * cx + cy * cy, r * r
+        return np.array([0.5 * (r2 * dt + r * u),
+                         0.25 * ((c2 + r2) * r2 * dt + r * (c2 + 3.0 * r2) * u + 2.0 * r2 * v)])
+    if isinstance(item, Line):
+        (x0, y0), (x1, y1) = item.start, item.end
+        dx, dy = x1 - x0, y1 - y0
+        cr = x0 * dy - y0 * dx
+        r2 = x0 * x0 + y0 * y0 + x0 * dx + y0 * dy + (dx * dx + dy * dy) / 3.0
+        return np.array([0.5 * cr, 0.25 * cr * r2])
     return _segment_invariants(item.points(1.0))
 
 

@@ -261,6 +261,8 @@ class _Pitch:
     bore: float
     flank_err: float
     flank_range: tuple[float, float] | None  #: s = -alpha of the curved flank, None: straight
+    #: the curved flank at the Chebyshev points of flank_range (None: straight) [mm]
+    flank_nodes: NDArray[np.float64] | None = None
 
 
 def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters,
@@ -297,8 +299,10 @@ def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters
     fine = np.concatenate([it.points(prm.chord_tolerance_mm) for it in exact])
     d_slot = min(float(np.min(np.hypot(*(fine - center).T))),
                  float(shapely.distance(shapely.Point(center), LineString(fine))))
+    nodes = None
     if curved:
-        d_slot = min(d_slot, _nearest_on_flank(program, design.alpha_p, s_end, center))
+        d_flank, nodes = _nearest_on_flank(program, design.alpha_p, s_end, center)
+        d_slot = min(d_slot, d_flank)
     run = prm.running_clearance_mm
     if prm.locking_disc_radius_mm is None:
         lock_r = d_slot - 2.0 * prm.min_wall_mm
@@ -353,31 +357,50 @@ def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters
         raise ParameterError("bore_diameter_mm", bore,
                              f"a diameter below {2 * hub:.4g} mm (the bore would cut the slots)")
     return _Pitch(tuple(unit), tuple(half), rim, center, lock_r, disc_r, lock_arc, d_slot,
-                  depth, bore, flank_err, (design.alpha_p, s_end) if curved else None)
+                  depth, bore, flank_err, (design.alpha_p, s_end) if curved else None, nodes)
 
 
 def _nearest_on_flank(program: MotionProgram, s0: float, s1: float,
-                      point: NDArray[np.float64]) -> float:
-    """Smallest distance from ``point`` to the exact curved flank fn(-s), s in [s0, s1]: a
-    grid of 65 points, 65 more in the bracket of the best one (32-fold finer), then the
-    vertex of the parabola through the best three, evaluated on the curve (the distance is
-    smooth and stationary there: exact to ~1e-10 mm). [mm]"""
+                      point: NDArray[np.float64]) -> tuple[float, NDArray[np.float64]]:
+    """Smallest distance from ``point`` to the exact curved flank fn(-s), s in [s0, s1], and
+    the flank at the FLANK_NODES Chebyshev points of [s0, s1] it was found from (reused by
+    :func:`_flank_invariants`). The nearest of 65 points of the flank's Chebyshev interpolant
+    (spectrally accurate on a polynomial law), the vertex of the parabola through it and its
+    neighbours, again through three points of the exact curve 16 times closer around that
+    vertex, and the exact curve at the last vertex (the distance is smooth and stationary
+    there: exact to ~1e-10 mm). [mm]"""
     fn = _flank_fn(program)
-    lo, hi = s0, s1
-    best = math.inf
+    x, _, _, _ = _quadrature_matrices(FLANK_NODES)
+    mid, half = 0.5 * (s0 + s1), 0.5 * (s1 - s0)
+    pts = fn(-(mid + half * x))
+    grid, to_grid = _interpolant_grid(FLANK_NODES)
+    dist = np.hypot(*(to_grid @ pts - point).T)
+    k = int(np.argmin(dist))
+    h = grid[1] - grid[0]
+    if k == 0 or k == grid.size - 1:  # at an end of the flank: that end, exactly
+        return float(np.hypot(*(fn(np.array([-(s0 if k == 0 else s1)]))[0] - point))), pts
+    u = grid[k]
     for _ in range(2):
-        grid = np.linspace(lo, hi, 65)
-        dist = np.hypot(*(fn(-grid) - point).T)
-        k = int(np.argmin(dist))
-        best = min(best, float(dist[k]))
-        lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, grid.size - 1)]
-    if 0 < k < grid.size - 1:
         d0, d1, d2 = dist[k - 1], dist[k], dist[k + 1]
         curv = d0 - 2.0 * d1 + d2
         if curv > 0.0:
-            u = grid[k] + 0.5 * (d0 - d2) / curv * (grid[1] - grid[0])
-            best = min(best, float(np.hypot(*(fn(np.array([-u]))[0] - point))))
-    return best
+            u = u + 0.5 * (d0 - d2) / curv * h
+        h /= 16.0
+        su = mid + half * np.clip(u + np.array([-h, 0.0, h]), -1.0, 1.0)
+        dist = np.hypot(*(fn(-su) - point).T)
+        k = 1
+    return float(min(dist)), pts
+
+
+@functools.lru_cache(maxsize=4)
+def _interpolant_grid(nodes: int, n: int = 65) -> tuple[NDArray[np.float64], ...]:
+    """n evenly spaced points of [-1, 1] and the matrix that takes samples at the Chebyshev
+    points of :func:`_quadrature_matrices` to the interpolant's values there."""
+    from numpy.polynomial import chebyshev as cheb
+
+    grid = np.linspace(-1.0, 1.0, n)
+    to_coeffs = np.linalg.inv(cheb.chebvander(_quadrature_matrices(nodes)[0], nodes - 1))
+    return grid, cheb.chebvander(grid, nodes - 1) @ to_coeffs
 
 
 #: Chebyshev points of the exact flank integrals (:func:`_flank_invariants`); the tests show
@@ -391,13 +414,15 @@ TOPOLOGY_ARC_TOLERANCE_MM = 0.01
 
 
 def _flank_invariants(program: MotionProgram, s0: float, s1: float,
-                      nodes: int = FLANK_NODES) -> NDArray[np.float64]:
+                      nodes: int = FLANK_NODES,
+                      pts: NDArray[np.float64] | None = None) -> NDArray[np.float64]:
     """[A, J] contribution of the exact curved flank fn(-s), s from s0 to s1, by the
     rotation-invariant forms of :func:`genevakit.cad.geometry.invariant_integrals`: x(s) and
     y(s) interpolated at Chebyshev points and differentiated as the interpolant, integrated by
     Gauss-Legendre. [mm^2, mm^4]"""
     x, value, slope, w = _quadrature_matrices(nodes)
-    pts = _flank_fn(program)(-(0.5 * (s0 + s1) + 0.5 * (s1 - s0) * x))
+    if pts is None:  # (``pts``: the flank there, already evaluated)
+        pts = _flank_fn(program)(-(0.5 * (s0 + s1) + 0.5 * (s1 - s0) * x))
     px, py = value @ pts[:, 0], value @ pts[:, 1]
     dx, dy = slope @ pts[:, 0], slope @ pts[:, 1]
     form = (px * dy - py * dx) * w  # x dy - y dx, in the variable u (its scale cancels)
@@ -455,7 +480,8 @@ def wheel_integrals(design: GenevaDesign, program: MotionProgram,
     total = np.sum([invariant_integrals(it) for it in rest], axis=0)
     if flanks:
         assert pitch.flank_range is not None
-        total = total + len(flanks) * _flank_invariants(program, *pitch.flank_range)
+        total = total + len(flanks) * _flank_invariants(program, *pitch.flank_range,
+                                                        pts=pitch.flank_nodes)
     total = design.slots * total
     for hole in _bore(pitch.bore):
         total = total + np.sum([invariant_integrals(it) for it in hole.items], axis=0)
