@@ -198,6 +198,24 @@ def test_progress_and_interrupt():
         simulate(STANDARD, "classic", progress=stop)
 
 
+@pytest.mark.parametrize("kind", ["classic", "combined"])
+def test_pauses_do_not_change_the_result(kind, monkeypatch):
+    # the kernel pauses for progress reports and every PAUSE_STEPS steps without cutting a
+    # step there: watched or not, in 1 chunk or 37, paused every step or never, the run is
+    # the same to the bit (a cut step would move every later step)
+    from genevakit.dynamics import solver
+
+    plain = simulate(STANDARD, kind)
+    watched = simulate(STANDARD, kind, progress=lambda f: None, chunks=37)
+    monkeypatch.setattr(solver, "PAUSE_STEPS", 1)
+    stepwise = simulate(STANDARD, kind)
+    for res in (watched, stepwise):
+        assert np.array_equal(res.t, plain.t)
+        assert np.array_equal(res.beta, plain.beta) and np.array_equal(res.eps2, plain.eps2)
+    assert plain.t[-1] > STANDARD.engagement_time_s  # past the mouth, out of contact at last
+    assert plain.flank[-1] == 0.0 and plain.flank[-2] != 0.0
+
+
 def test_load_inertia_and_resisting_torques_slow_the_wheel(runs):
     heavy = simulate(STANDARD, "classic", DynamicsParameters(load_inertia_kg_m2=5.0,
                                                              viscous_torque_N_m_s=2.0))

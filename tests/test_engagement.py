@@ -13,6 +13,7 @@ from genevakit import Geneva
 from genevakit.cli import main
 from genevakit.contour import flank_points
 from genevakit.dynamics import DynamicsParameters
+from genevakit.dynamics.model import D_FN
 from genevakit.engagement import engagement_study
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "paper_standard.toml"
@@ -92,9 +93,16 @@ def test_the_pin_rolls_over_the_mouth_corner():
     k = int(np.argmin(np.abs(on.alpha - a0)))
     assert f[k] == pytest.approx(off.normal_force[-1], rel=1e-3)
     assert f[-1] == 0.0
-    # no instant drop: the force falls monotonically to zero over several steps
+    # no instant drop: the force falls monotonically to zero, continuously (on the solver's
+    # continuous extension between its steps) until the pin lets go
     tail = f[k:]
-    assert np.all(np.diff(tail) <= 0.0) and (tail > 0.0).sum() >= 3
+    assert np.all(np.diff(tail) <= 0.0) and (tail > 0.0).sum() >= 2
+    t_off = on.t[k] + (on.metrics.last_contact_deg - math.degrees(a0)) / math.degrees(
+        g.design.omega1)
+    between = np.linspace(on.t[k], t_off, 200)[:-1]
+    fd = on.dense.channel(between, D_FN)
+    assert np.all(np.diff(fd) <= 1e-9 * fd[0]) and fd[-1] < 0.02 * fd[0]
+    assert np.max(np.abs(np.diff(fd))) < 0.05 * fd[0]  # no jump
     mt = on.metrics
     assert 0.05 < mt.exit_rolloff_deg < 1.0
     assert mt.exit_jump_deg_s2 == pytest.approx(off.metrics.exit_jump_deg_s2, rel=1e-6)

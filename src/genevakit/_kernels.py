@@ -84,7 +84,7 @@ EXPORTS: dict[str, dict[str, tuple[str, ...]]] = {
         "rhs": (F, A1, F, A1, A2, A1, A1),
     },
     "genevakit.dynamics.solver": {
-        "integrate": (A1, A2, A1, A1, F, A1, F, F, I, I, F, A1, A2, A2, A3),
+        "integrate": (A1, A2, A1, A1, F, F, B, A1, F, F, I, I, F, A1, A2, A2, A3),
         "eom_jerk": (A1, A2, A2, A1, A2, F),
     },
     "genevakit.dynamics.dense": {

@@ -28,9 +28,12 @@ order, C1) for the wheel angle and speed, so that the state -- and through the e
 motion the acceleration and contact force -- is known between the steps (:mod:`.dense`): the
 Table 2 metrics are peaks of the acceleration, which at loose tolerances fall between steps.
 
-The work is done in chunks of crank angle so that Python regains control regularly (progress
-callback, Ctrl-C). A run that does not converge (too many steps, step-size underflow, NaN)
-raises :class:`~genevakit.errors.ConvergenceError`.
+The run is one call of the kernel to the mouth (a step ends there) and one past it, while the
+pin rolls over the mouth corner, that stops at the first step out of contact. The kernel
+pauses every :data:`PAUSE_STEPS` steps, and with a progress callback at ``chunks`` crank
+angles, so that Python regains control (progress, Ctrl-C); the steps are not cut at a
+pause, so the result does not depend on them. A run that does not converge (too many steps,
+step-size underflow, NaN) raises :class:`~genevakit.errors.ConvergenceError`.
 """
 
 from __future__ import annotations
@@ -51,16 +54,16 @@ from .parameters import DynamicsParameters, WheelInertia, check_parameters
 from .problem import Problem
 from .result import DynamicsResult
 
-#: Chunks of the run past the mouth (:data:`.problem.EXIT_OVERRUN_DEG`): the run stops at the
-#: end of the first chunk that ends out of contact.
-OVERRUN_CHUNKS = 20
-
 # integrator state vector layout
 S_T, S_H, S_V0, S_FLANK, S_STEPS, S_REJECTED, S_NOUT, S_NRHS = 0, 1, 2, 3, 4, 5, 6, 7
 N_SOLVER_STATE = 8
 
-# status codes of the kernel
-OK, PAUSED, TOO_MANY_STEPS, STEP_UNDERFLOW, NOT_FINITE, BUFFER_FULL = 0, 1, 2, 3, 4, 5
+# status codes of the kernel (LEFT: out of contact with ``leave`` set)
+OK, PAUSED, TOO_MANY_STEPS, STEP_UNDERFLOW, NOT_FINITE, BUFFER_FULL, LEFT = 0, 1, 2, 3, 4, 5, 6
+
+#: Steps per kernel call when no progress is reported: Python regains control (Ctrl-C)
+#: about every 20 ms.
+PAUSE_STEPS = 5000
 
 # Dormand-Prince 5(4) tableau
 _C2, _C3, _C4, _C5 = 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0
@@ -136,14 +139,18 @@ def _store(out_t: np.ndarray, out_y: np.ndarray, out_d: np.ndarray, row: int, t:
 
 @njit(cache=True)
 def integrate(p: np.ndarray, table: np.ndarray, y: np.ndarray, s: np.ndarray, t_end: float,
-              atol: np.ndarray, h_min: float, h_max: float, max_steps: int, chunk_steps: int,
-              onset_tol: float, out_t: np.ndarray, out_y: np.ndarray,
-              out_d: np.ndarray, out_c: np.ndarray) -> int:
+              t_pause: float, leave: bool, atol: np.ndarray, h_min: float, h_max: float,
+              max_steps: int, chunk_steps: int, onset_tol: float, out_t: np.ndarray,
+              out_y: np.ndarray, out_d: np.ndarray, out_c: np.ndarray) -> int:
     """Advance state ``y`` (in place) and solver state ``s`` towards ``t_end``.
 
     Every accepted step is appended to out_t / out_y / out_d (time, state, diagnostics) and
     out_c (the dense-output coefficients of the error-controlled states over the step that
-    ends there, see :mod:`.dense`). Returns a status code (OK when t_end is reached).
+    ends there, see :mod:`.dense`). Returns a status code: OK when t_end is reached (a step
+    ends there); PAUSED after the first step that reaches ``t_pause``, or after
+    ``chunk_steps`` steps (the steps are not cut at ``t_pause``: a run paused and resumed
+    is the same to the bit as one that is not); with ``leave``, LEFT after the first step
+    that ends out of contact with both flanks.
     """
     ny = y.shape[0]
     # k[j] is stage j + 1 of the tableau; k[0] is f(t, y) (FSAL: the last stage of the step
@@ -277,6 +284,12 @@ def integrate(p: np.ndarray, table: np.ndarray, y: np.ndarray, s: np.ndarray, t_
         fac = 5.0 if err == 0.0 else min(5.0, max(0.2, 0.9 * err ** -0.2))
         if not last:  # a step cut short at t_end says nothing about the next step size
             h = hh * fac
+        if leave and diag[m.D_DPOS] < 0.0 and diag[m.D_DNEG] < 0.0:
+            status = LEFT
+            break
+        if t >= t_pause and not last:
+            status = PAUSED
+            break
     s[S_T] = t
     s[S_H] = h
     s[S_V0] = v0
@@ -361,9 +374,9 @@ def simulate(design: GenevaDesign, kind: str | MotionProgram = "combined",
         from :meth:`genevakit.Geneva.wheel_inertia`; see
         :meth:`DynamicsParameters.resolve_inertia` for the order of precedence.
     progress : callable, optional
-        Called with the completed fraction (0..1) after every chunk.
+        Called with the completed fraction (0..1) at ``chunks`` crank angles and at the end.
     chunks : int
-        Number of crank-angle chunks: Python regains control (progress, Ctrl-C) between them.
+        Number of progress reports over the run (they do not change the result).
     warn : bool
         Issue :class:`~genevakit.dynamics.parameters.GenevaWarning` for doubtful parameters.
 
@@ -404,37 +417,42 @@ def simulate(design: GenevaDesign, kind: str | MotionProgram = "combined",
     out_y = np.empty((cap, m.N_STATE))
     out_d = np.empty((cap, m.N_DIAG))
     out_c = np.empty((cap, 3, m.N_DYNAMIC))
-    bounds = np.linspace(0.0, prob.t_mouth, chunks + 1)[1:]  # a step ends at the mouth
-    if prob.t_end > prob.t_mouth:  # past the mouth in short chunks, until the pin lets go
-        bounds = np.append(bounds, np.linspace(prob.t_mouth, prob.t_end,
-                                               OVERRUN_CHUNKS + 1)[1:])
-    i = 0
-    while i < len(bounds):
-        status = integrate(prob.p, prob.table, y, s, float(bounds[i]), prob.atol, prob.h_min,
-                           prob.h_max, int(params.max_steps), 20000, prob.onset_tol,
-                           out_t, out_y, out_d, out_c)
-        if status == BUFFER_FULL:
-            cap *= 2
-            out_t = np.resize(out_t, cap)
-            out_y = np.resize(out_y, (cap, m.N_STATE))
-            out_d = np.resize(out_d, (cap, m.N_DIAG))
-            out_c = np.resize(out_c, (cap, 3, m.N_DYNAMIC))
-            continue
-        if status not in (OK, PAUSED):
-            if s[S_T] > prob.t_mouth:  # past the mouth: keep what is done, say where it stopped
-                notes.append(
-                    f"the run past the mouth (the pin rolling over the mouth corner) was cut at "
-                    f"{math.degrees(-design.alpha0 + design.omega1 * s[S_T]):.3f} deg: "
-                    f"{_REASONS.get(status, 'the solver stopped')}")
-                break
-            _fail(status, s, prob)
-        if status == OK:
-            i += 1
-            last = int(s[S_NOUT]) - 1
-            if s[S_T] > prob.t_mouth and max(out_d[last, m.D_DPOS], out_d[last, m.D_DNEG]) < 0.0:
-                break  # past the mouth and out of contact: the pin has left the slot
-        if progress is not None:
-            progress(min(1.0, s[S_T] / prob.t_end))
+    # two legs: to the mouth (a step ends there), then past it while the pin rolls over the
+    # mouth corner, until it lets go; with a progress callback, pauses at ``chunks`` crank
+    # angles (the steps are not cut there: the result does not depend on them)
+    legs = [(prob.t_mouth, False)]
+    if prob.t_end > prob.t_mouth:
+        legs.append((prob.t_end, True))
+    pauses = (np.linspace(0.0, prob.t_end, chunks + 1)[1:].tolist() if progress is not None
+              else [])
+    for t_stop, leave in legs:
+        while True:
+            t_pause = next((x for x in pauses if x > s[S_T]), math.inf)
+            status = integrate(prob.p, prob.table, y, s, t_stop, t_pause, leave, prob.atol,
+                               prob.h_min, prob.h_max, int(params.max_steps),
+                               PAUSE_STEPS, prob.onset_tol, out_t, out_y, out_d, out_c)
+            if status == BUFFER_FULL:
+                cap *= 2
+                out_t = np.resize(out_t, cap)
+                out_y = np.resize(out_y, (cap, m.N_STATE))
+                out_d = np.resize(out_d, (cap, m.N_DIAG))
+                out_c = np.resize(out_c, (cap, 3, m.N_DYNAMIC))
+                continue
+            if progress is not None:
+                progress(min(1.0, s[S_T] / prob.t_end))
+            if status == PAUSED:
+                continue
+            if status not in (OK, LEFT):
+                if leave:  # past the mouth: keep what is done, say where it stopped
+                    notes.append(
+                        f"the run past the mouth (the pin rolling over the mouth corner) was "
+                        f"cut at {math.degrees(-design.alpha0 + design.omega1 * s[S_T]):.3f} "
+                        f"deg: {_REASONS.get(status, 'the solver stopped')}")
+                else:
+                    _fail(status, s, prob)
+            break
+        if status != OK:
+            break
     if progress is not None and s[S_T] < prob.t_end:
         progress(1.0)  # the pin left the slot before the end of the overrun
     n = int(s[S_NOUT])
