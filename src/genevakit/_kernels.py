@@ -38,9 +38,9 @@ import numpy as np
 _PACKAGE = Path(__file__).resolve().parent
 
 #: The modules that hold numba kernels (relative to the package).
-KERNEL_MODULES = ("pin_path.py", "distance.py", "dynamics/contact.py", "dynamics/friction.py",
-                  "dynamics/slot.py", "dynamics/model.py", "dynamics/solver.py",
-                  "dynamics/dense.py")
+KERNEL_MODULES = ("classic.py", "pin_path.py", "distance.py", "dynamics/contact.py",
+                  "dynamics/friction.py", "dynamics/slot.py", "dynamics/model.py",
+                  "dynamics/solver.py", "dynamics/dense.py")
 
 #: What else decides the built module: the export list below and the build script.
 _AOT_INPUTS = ("_kernels.py", "_aot_build.py")
@@ -53,7 +53,11 @@ _DENSE = (A1, A2, A3, A1, A1, A2)  # t, y, coefficients, impact speed, p, law ta
 
 #: The AOT entry points: every public kernel, by module, with its argument types.
 EXPORTS: dict[str, dict[str, tuple[str, ...]]] = {
+    "genevakit.classic": {
+        "derivatives_1d": (A1, F),
+    },
     "genevakit.pin_path": {
+        "program_derivatives": (A1, F, F, F, B, A2),
         "law_derivative": (A2, F),
         "law_derivatives": (A2, A1),
         "path_point": (F, F, F, F, B, A2),

@@ -24,10 +24,39 @@ is garbled. The forms above are derived from eq. (1) and checked against SymPy i
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ._kernels import njit  # the AOT module or numba's JIT: see _kernels
+
 MAX_ORDER = 4  #: highest derivative available in closed form
+
+
+@njit(cache=True)
+def _derivative(alpha: float, lam: float) -> tuple[float, float, float, float, float]:
+    """beta and its first four alpha-derivatives at one crank angle, eq. (1)-(3), (8)-(11)
+    (the signs corrected, see the module). [rad / rad^k]"""
+    s = math.sin(alpha)
+    c = math.cos(alpha)
+    d = 1.0 + lam * lam - 2.0 * lam * c
+    k = lam * (1.0 - lam * lam)
+    return (math.atan2(lam * s, 1.0 - lam * c),  # (1)
+            lam * (c - lam) / d,  # (2), (8) with the sign corrected
+            -k * s / (d * d),  # (3), (9)
+            -k * (d * c - 4.0 * lam * s * s) / (d * d * d),  # (10)
+            k * s * (d * d + 12.0 * lam * d * c - 24.0 * lam * lam * s * s) / (d * d * d * d))
+
+
+@njit(cache=True)
+def derivatives_1d(alpha: np.ndarray, lam: float) -> np.ndarray:
+    """beta^(k), k = 0..4, at crank angles alpha (1-D) [rad]; shape (5, n)."""
+    n = alpha.shape[0]
+    out = np.empty((MAX_ORDER + 1, n))
+    for i in range(n):
+        out[0, i], out[1, i], out[2, i], out[3, i], out[4, i] = _derivative(alpha[i], lam)
+    return out
 
 
 def beta_derivatives(alpha: ArrayLike, lam: float, order: int = MAX_ORDER) -> NDArray[np.float64]:
@@ -50,21 +79,8 @@ def beta_derivatives(alpha: ArrayLike, lam: float, order: int = MAX_ORDER) -> ND
     if not 0 <= order <= MAX_ORDER:
         raise ValueError(f"order: got {order}, expected 0..{MAX_ORDER}")
     al = np.asarray(alpha, dtype=float)
-    s, c = np.sin(al), np.cos(al)
-    out = np.empty((order + 1, *al.shape))
-    out[0] = np.arctan2(lam * s, 1.0 - lam * c)  # (1)
-    if order == 0:
-        return out
-    d = 1.0 + lam * lam - 2.0 * lam * c
-    k = lam * (1.0 - lam * lam)
-    out[1] = lam * (c - lam) / d  # (2), (8) with the sign corrected
-    if order >= 2:
-        out[2] = -k * s / d**2  # (3), (9)
-    if order >= 3:
-        out[3] = -k * (d * c - 4.0 * lam * s * s) / d**3  # (10)
-    if order >= 4:
-        out[4] = k * s * (d * d + 12.0 * lam * d * c - 24.0 * lam * lam * s * s) / d**4  # (11)
-    return out
+    flat = derivatives_1d(np.ascontiguousarray(al.reshape(-1)), float(lam))
+    return flat[: order + 1].reshape((order + 1, *al.shape))
 
 
 def pin_radius_derivatives(

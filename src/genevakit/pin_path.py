@@ -40,6 +40,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ._kernels import njit  # the AOT module or numba's JIT: see _kernels
+from .classic import _derivative as classic_derivative
 
 #: Highest derivative of beta that :func:`law_derivatives` provides.
 MAX_ORDER = 4
@@ -99,6 +100,37 @@ def law_derivatives(table: np.ndarray, alpha: np.ndarray) -> np.ndarray:
     for i in range(n):
         res[0, i], res[1, i], res[2, i], res[3, i], res[4, i] = law_derivative(table, alpha[i])
     return res
+
+
+@njit(cache=True)
+def program_derivatives(alpha: np.ndarray, lam: float, alpha0: float, alpha_p: float,
+                        curved: bool, table: np.ndarray) -> np.ndarray:
+    """The motion program's beta^(k), k = 0..4, at crank angles alpha (1-D); shape (5, n).
+    [rad/rad^k]
+
+    The classic law (:mod:`genevakit.classic`) on the straight section |alpha| <= alpha_p
+    (everywhere when not ``curved``), the law table on the entry section, its point mirror
+    beta(alpha) = -P(-alpha) on the exit section (d^k beta = (-1)^(k+1) P^(k)(-alpha)); beyond
+    the engagement (|alpha| > alpha0) the wheel rests at its end angle (derivatives 0).
+    """
+    n = alpha.shape[0]
+    out = np.empty((MAX_ORDER + 1, n))
+    for i in range(n):
+        al = alpha[i]
+        rest = abs(al) > alpha0
+        if rest:  # held at the end angle, beta(+-alpha0)
+            al = alpha0 if al > 0.0 else -alpha0
+        if curved and al < -alpha_p:
+            d0, d1, d2, d3, d4 = law_derivative(table, al)
+        elif curved and al > alpha_p:
+            d0, d1, d2, d3, d4 = law_derivative(table, -al)
+            d0, d2, d4 = -d0, -d2, -d4
+        else:
+            d0, d1, d2, d3, d4 = classic_derivative(al, lam)
+        if rest:
+            d1 = d2 = d3 = d4 = 0.0
+        out[0, i], out[1, i], out[2, i], out[3, i], out[4, i] = d0, d1, d2, d3, d4
+    return out
 
 
 @njit(cache=True)

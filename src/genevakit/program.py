@@ -18,11 +18,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import classic
 from .design import GenevaDesign
 from .entry_gap import shift_table
 from .errors import ParameterError
-from .pin_path import EMPTY_TABLE, law_table
+from .pin_path import EMPTY_TABLE, law_table, program_derivatives
 from .synthesis import PolynomialLaw, synthesize
 
 ORDER = 4  #: derivatives of beta provided (beta, beta', ..., beta'''')
@@ -85,7 +84,8 @@ class MotionState:
 
 
 class MotionProgram:
-    """Base class: subclasses provide :meth:`_engaged`, beta derivatives for |alpha| <= alpha0."""
+    """Base class of the two slots' programs (the classic law, or a law table on the curved
+    sections)."""
 
     kind: str = "abstract"
 
@@ -116,22 +116,24 @@ class MotionProgram:
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self.kind}, z = {self.design.slots})"
 
-    def _engaged(self, alpha: NDArray[np.float64]) -> NDArray[np.float64]:
-        raise NotImplementedError
-
     def derivatives(self, alpha: ArrayLike) -> NDArray[np.float64]:
-        """beta and its first four alpha-derivatives, shape (5, *alpha.shape). [rad/rad^k]"""
+        """beta and its first four alpha-derivatives, shape (5, *alpha.shape); beyond the
+        engagement the wheel rests at its end angle. [rad/rad^k]
+
+        One compiled pass (:func:`genevakit.pin_path.program_derivatives`) over the classic
+        law and the curved section's law table, the table the dynamics' path uses.
+        """
         al = np.asarray(alpha, dtype=float)
-        a0 = self.design.alpha0
-        inside = np.abs(al) <= a0
-        if inside.all():
-            return self._engaged(al)
-        out = np.zeros((ORDER + 1, *al.shape))
-        out[:, inside] = self._engaged(al[inside])
-        ends = self._engaged(np.array([-a0, a0]))[0]
-        out[0, al < -a0] = ends[0]
-        out[0, al > a0] = ends[1]
-        return out
+        d = self.design
+        flat = program_derivatives(np.ascontiguousarray(al.reshape(-1)), float(d.lam),
+                                   float(d.alpha0), float(d.alpha_p), self._uses_table,
+                                   self.path_table)
+        return flat.reshape((ORDER + 1, *al.shape))
+
+    @property
+    def _uses_table(self) -> bool:
+        """Whether beyond |alpha| = alpha_p the law table holds the motion."""
+        return False
 
     def at_crank_angle(self, alpha: ArrayLike) -> MotionState:
         """The motion at crank angles alpha. [rad]"""
@@ -162,9 +164,6 @@ class ClassicProgram(MotionProgram):
     """Straight radial slot: eq. (1)-(3), (7)-(11) over the whole engagement."""
 
     kind = "classic"
-
-    def _engaged(self, alpha: NDArray[np.float64]) -> NDArray[np.float64]:
-        return classic.beta_derivatives(alpha, self.design.lam, ORDER)
 
 
 class CombinedProgram(MotionProgram):
@@ -201,17 +200,9 @@ class CombinedProgram(MotionProgram):
     def shift_table(self) -> NDArray[np.float64]:
         return shift_table(self.design) if self.compensated else EMPTY_TABLE
 
-    def _engaged(self, alpha: NDArray[np.float64]) -> NDArray[np.float64]:
-        ap = self.design.alpha_p
-        out = np.empty((ORDER + 1, *alpha.shape))
-        mid = np.abs(alpha) <= ap
-        out[:, mid] = classic.beta_derivatives(alpha[mid], self.design.lam, ORDER)
-        ent = alpha < -ap
-        out[:, ent] = self.law.derivatives(alpha[ent], ORDER)
-        ext = alpha > ap
-        sign = -((-1.0) ** np.arange(ORDER + 1))  # (-1)^(k+1)
-        out[:, ext] = sign[:, None] * self.law.derivatives(-alpha[ext], ORDER)
-        return out
+    @property
+    def _uses_table(self) -> bool:
+        return self.curved
 
 
 def make_program(design: GenevaDesign, kind: str = "combined",
