@@ -57,7 +57,7 @@ def test_right_hand_sides_agree_pointwise():
                 m.rhs(t, y, 0.01, p=prob.p, table=prob.table, dy=dy, diag=diag)
                 ref.v0 = 0.01
                 dy_ref, diag_ref = ref.evaluate(t, y)
-                # the kernel's foot point stops within NEWTON_TOLERANCE = 1e-7 rad: exact in
-                # the penetration (stationary), ~1e-9 rad in the normal's direction
+                # the kernel's foot point ends with a Taylor step below NEWTON_TOLERANCE: exact in
+                # the penetration (stationary) and in the normal's direction
                 assert dy == pytest.approx(dy_ref, rel=1e-8, abs=1e-9)
                 assert diag[m.D_DELTA] == pytest.approx(diag_ref[m.D_DELTA], abs=1e-13)

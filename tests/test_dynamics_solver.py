@@ -280,3 +280,20 @@ def test_metric_windows(runs):
             compute_metrics(res, window_deg=0.0)
         with pytest.raises(ParameterError):
             compute_metrics(res, settle_fraction=2.0)
+
+
+@given(st.lists(st.sampled_from([-1.0, 0.0, 1.0]), max_size=40))
+def test_contact_segments_are_the_runs_of_one_flank(values):
+    # every maximal run of equal non-zero flank values, by a plain walk over the samples
+    from genevakit.dynamics.metrics import contact_segments
+
+    flank = np.array(values)
+    want, i = [], 0
+    while i < len(values):
+        j = i
+        while j + 1 < len(values) and values[j + 1] == values[i]:
+            j += 1
+        if values[i] != 0.0:
+            want.append((i, j))
+        i = j + 1
+    assert contact_segments(flank) == want

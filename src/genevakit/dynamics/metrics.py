@@ -353,21 +353,15 @@ def _node_before(t: np.ndarray, dev: np.ndarray, edge: float, reach: float,
 
 
 def contact_segments(flank: np.ndarray) -> list[tuple[int, int]]:
-    """(first, last) indices of every run of consecutive samples in contact."""
-    on = flank != 0
-    segs: list[tuple[int, int]] = []
-    i = 0
+    """(first, last) indices of every run of consecutive samples in contact with one flank."""
     n = len(flank)
-    while i < n:
-        if on[i]:
-            j = i
-            while j + 1 < n and flank[j + 1] == flank[i]:
-                j += 1
-            segs.append((i, j))
-            i = j + 1
-        else:
-            i += 1
-    return segs
+    if n == 0:
+        return []
+    first = np.flatnonzero(np.diff(flank) != 0) + 1  # where the flank value changes
+    starts = np.concatenate(([0], first))
+    ends = np.concatenate((first - 1, [n - 1]))
+    on = flank[starts] != 0
+    return list(zip(starts[on].tolist(), ends[on].tolist(), strict=True))
 
 
 def compute_metrics(res: DynamicsResult, window_deg: float = DEFAULT_WINDOW_DEG,

@@ -45,12 +45,15 @@ from .._kernels import njit  # the AOT module or numba's JIT: see _kernels
 from ..pin_path import law_derivative, path_point, shifted_point
 from ..program import MotionProgram
 
-#: Newton iterations of the foot-point solve (converges in 2-3 from the radial guess).
+#: Newton iterations of the foot-point solve (converges in 1-2 from the radial guess).
 NEWTON_ITERATIONS = 8
-#: Newton stops when the crank-angle update is below this and keeps the point it evaluated
-#: last. The distance to a parallel curve is stationary at the foot point, so a foot-point
-#: error eps costs only ~ |C'|^2 kappa eps^2 / 2 < 1e-15 m of penetration. [rad]
-NEWTON_TOLERANCE = 1e-7
+#: When a Newton update d is below this, it is the last: the path at the updated foot point
+#: is taken from the Taylor series at the point just evaluated, C + d C' + d^2 C'' / 2 and
+#: C' + d C'' (remainders |C'''| d^3 / 6 and |C'''| d^2 / 2: below 1e-15 m and 1e-10 of the
+#: normal for |C'''| < 1 m/rad^3), instead of evaluating the path once more. The foot point
+#: is then good to ~d^2 (quadratic convergence), and since the distance to a parallel curve
+#: is stationary there its error costs ~ |C'|^2 kappa d^4 / 2, nothing. [rad]
+NEWTON_TOLERANCE = 1e-5
 
 #: Relative tolerance of the mouth test: a foot point on the mouth itself (to round-off) is
 #: still on the flank.
@@ -126,8 +129,12 @@ def flank_offset(px: float, py: float, a: float, b: float, alpha0: float, alpha_
         fp = -(x1 * x1 + y1 * y1) + dx * x2 + dy * y2
         step = f / fp
         foot = al - step
-        if abs(step) < NEWTON_TOLERANCE:
-            break  # keep the point just evaluated (see NEWTON_TOLERANCE)
+        if abs(step) < NEWTON_TOLERANCE:  # the last update, by Taylor (see NEWTON_TOLERANCE)
+            x -= step * (x1 - 0.5 * step * x2)
+            y -= step * (y1 - 0.5 * step * y2)
+            x1 -= step * x2
+            y1 -= step * y2
+            break
         al = foot
     # where the foot point lies: from the Newton estimate, accurate to ~step^2
     if foot < -alpha0 * (1.0 + MOUTH_TOLERANCE):
