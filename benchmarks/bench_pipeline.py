@@ -16,7 +16,7 @@ from pathlib import Path
 
 from genevakit import Geneva
 
-from timing import best_of
+from timing import best_of, best_of_interleaved
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "paper_packinghouse.toml"
 
@@ -37,14 +37,16 @@ def main() -> None:
             g.checks(kind)
         g.summary()
 
-    reps = 40
-    t_new = best_of(lambda: one("combined", keys), reps)
-    t_comb = best_of(lambda: one("combined", given), reps)
-    t_clas = best_of(lambda: one("classic", given), reps)
-    t_clas_j = best_of(lambda: one("classic", keys), reps)
+    # the runs whose ratios are targets in turn, round after round (fair ratios on a shared
+    # machine), best of the rounds
+    best = best_of_interleaved({
+        "new": lambda: one("combined", keys), "comb": lambda: one("combined", given),
+        "clas": lambda: one("classic", given), "clas_j": lambda: one("classic", keys),
+        "j": lambda: Geneva(**keys).wheel_inertia("combined")}, 100)
+    t_new, t_comb, t_clas, t_clas_j, t_j = (best[k] for k in ("new", "comb", "clas", "clas_j",
+                                                               "j"))
     t_design = best_of(design_work, 15)
-    t_j = best_of(lambda: Geneva(**keys).wheel_inertia("combined"), reps)
-    print("pipeline benchmarks (paper example, b = 92 mm; best of repeats after warm-up)")
+    print("pipeline benchmarks (paper example, b = 92 mm; best of 100 interleaved rounds)")
     print(f"  new design end to end, combined, default J  {t_new * 1e3:8.2f} ms "
           f"({1 / t_new:.0f} per second)")
     print(f"  the same with J given                       {t_comb * 1e3:8.2f} ms "

@@ -21,6 +21,7 @@ from hypothesis import strategies as st
 
 from genevakit.design import GenevaDesign
 from genevakit.dynamics import DynamicsParameters
+from genevakit.dynamics import model as m
 from genevakit.dynamics.parameters import ADAMS_STIFFNESS_N_PER_M_N
 from genevakit.dynamics.problem import EXIT_OVERRUN_DEG
 from genevakit.errors import ConvergenceError, ParameterError, SynthesisError
@@ -297,3 +298,31 @@ def test_contact_segments_are_the_runs_of_one_flank(values):
             want.append((i, j))
         i = j + 1
     assert contact_segments(flank) == want
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_jerk_against_a_central_difference_of_the_model(kind):
+    # the solver's one-sided jerk against a central difference (tau = 1e-6 of the run, error
+    # (tau / rise time)^2) of the right-hand side evaluated here, at every sample off the
+    # contact changes and the mouth (where the flank ends in its corner, a kink): within
+    # 1e-4 of the peak jerk (measured 3e-6)
+    res = simulate(STANDARD, kind)
+    prob = res.dense
+    tau = 1e-6 * res.t[-1]
+    peak = np.abs(res.jerk).max()
+    inside = np.flatnonzero((res.flank[1:-1] == res.flank[:-2])
+                            & (res.flank[1:-1] == res.flank[2:])
+                            & (np.abs(res.alpha[1:-1] - STANDARD.alpha0) > 1e-9)) + 1
+    assert inside.size > 300
+    for i in inside:
+        y = np.array([res.beta[i], res.omega2[i], 0.0, 0.0, 0.0, 0.0])
+        flow = np.zeros(6)
+        flow[0], flow[1] = res.omega2[i], res.eps2[i]
+        eps = []
+        for sgn in (1.0, -1.0):
+            dy, diag = np.zeros(6), np.zeros(m.N_DIAG)
+            m.rhs(res.t[i] + sgn * tau, y + sgn * tau * flow, res.dense.impact_speed[i],
+                  prob.p, prob.law_table, dy, diag)
+            eps.append(diag[m.D_EPS])
+        central = (eps[0] - eps[1]) / (2 * tau)
+        assert abs(res.jerk[i] - central) < 1e-4 * peak, (i, res.jerk[i], central)

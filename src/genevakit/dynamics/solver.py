@@ -306,10 +306,11 @@ def eom_jerk(t: np.ndarray, y: np.ndarray, d: np.ndarray, p: np.ndarray, table: 
              tau: float) -> np.ndarray:
     """Wheel jerk d(eps2)/dt at every output point, from the equations of motion.
 
-    Central difference of the right-hand side's eps2 along the flow,
-    (eps2(t + tau, y + tau f) - eps2(t - tau, y - tau f)) / (2 tau), with the impact speed
-    in force at each point: the derivative of the model's acceleration, not of the sampled
-    solution (whose steps are far longer than the contact's rise time). [rad/s^3]
+    One-sided difference of the right-hand side's eps2 along the flow,
+    (eps2(t + tau, y + tau f) - eps2(t, y)) / tau, the last point backwards, with the impact
+    speed in force at each point and eps2(t, y) the solver's own: the derivative of the
+    model's acceleration, not of the sampled solution (whose steps are far longer than the
+    contact's rise time). One right-hand side per point (see :data:`JERK_STEP`). [rad/s^3]
     """
     n = t.shape[0]
     ny = y.shape[1]
@@ -317,41 +318,32 @@ def eom_jerk(t: np.ndarray, y: np.ndarray, d: np.ndarray, p: np.ndarray, table: 
     f = np.empty(ny)
     dy = np.empty(ny)
     yp = np.empty(ny)
-    ym = np.empty(ny)
     dg = np.empty(m.N_DIAG)
     for i in range(n):
         v0 = d[i, m.D_V0]
         e0 = d[i, m.D_EPS]  # the right-hand side at the point itself, from the solver
         for k in range(ny):
             f[k] = 0.0
-        # one-sided at the ends: before entry / after exit the pin is outside the slot, and
-        # the step of eps2 there is a discontinuity (reported as the exit jump), not a jerk
-        fw = tau if i < n - 1 else 0.0
-        bw = tau if i > 0 else 0.0
+        # forward, but backward at the end: after exit the pin is outside the slot, and the
+        # step of eps2 there is a discontinuity (reported as the exit jump), not a jerk
+        h = tau if i < n - 1 else -tau
         # the flow f = dy/dt at the point: speed and acceleration are the states' rates
         f[m.Y_BETA] = y[i, m.Y_OMEGA]
         f[m.Y_OMEGA] = e0
         for k in range(ny):
-            yp[k] = y[i, k] + fw * f[k]
-            ym[k] = y[i, k] - bw * f[k]
-        ep = em = e0
-        for side in range(2):  # one rhs call site (it is inlined where it is called)
-            if (fw if side == 0 else bw) > 0.0:
-                m.rhs(t[i] + fw if side == 0 else t[i] - bw, yp if side == 0 else ym, v0, p,
-                      table, dy, dg)
-                if side == 0:
-                    ep = dg[m.D_EPS]
-                else:
-                    em = dg[m.D_EPS]
-        out[i] = (ep - em) / (fw + bw)
+            yp[k] = y[i, k] + h * f[k]
+        m.rhs(t[i] + h, yp, v0, p, table, dy, dg)
+        out[i] = (dg[m.D_EPS] - e0) / h
     return out
 
 
 ProgressCallback = Callable[[float], None]
 
-#: Time step of the jerk's central difference, relative to the engagement time (1e-6: the
-#: truncation error (tau / contact rise time)^2 ~ 1e-6 and round-off ~ 1e-16 / 1e-6 balance).
-JERK_STEP = 1e-6
+#: Time step of the jerk's one-sided difference, relative to the engagement time (1e-8: the
+#: truncation error tau / contact rise time ~ 1e-4, and the round-off, ~1e-11 relative in a
+#: contact force from a penetration of micrometres at positions of decimetres, over tau:
+#: ~1e-7 of the jerk).
+JERK_STEP = 1e-8
 
 def simulate(design: GenevaDesign, kind: str | MotionProgram = "combined",
              params: DynamicsParameters | None = None, *,
