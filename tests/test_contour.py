@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from hypothesis import assume, given
+from hypothesis import strategies as st
 
 from genevakit.checks import run_checks
 from genevakit.contour import offset_polar, pin_path, slot_contours
@@ -93,3 +94,21 @@ def test_csv_columns_in_mm(paper_design: GenevaDesign) -> None:
     cols = slot_contours(CombinedProgram(paper_design), 31).to_columns_mm()
     assert set(cols) >= {"entry_path_x_mm", "flank_pos_y_mm", "flank_neg_x_mm", "crank_angle_deg"}
     assert cols["flank_pos_y_mm"][-1] == pytest.approx(12.05)
+
+
+@given(designs(), st.floats(0.0, 1.0))
+def test_compiled_flank_points_are_the_offset_of_the_flank_path(d: GenevaDesign,
+                                                                 gap: float) -> None:
+    # the kernel behind contour.flank_points (CAD, mouth corner, wheel J) against the
+    # PathGeometry route (tangent, normal, offset in numpy) on plain and compensated entries,
+    # the slot bottom (alpha = 0, where the tangent is its limit) included
+    import dataclasses
+
+    from genevakit.contour import flank_path, flank_points
+
+    for design in (d, dataclasses.replace(d, entry_gap_mm=gap * 0.5 * d.clearance_mm)):
+        for p in (CombinedProgram(design), ClassicProgram(design)):
+            al = np.append(np.linspace(-design.alpha0, 0.0, 97), [-1e-9, 0.0])
+            want = flank_path(p, al).offset(design.r + 0.5 * design.e)
+            got = flank_points(p, al)
+            np.testing.assert_allclose(got, want, rtol=0, atol=1e-14 * design.a)

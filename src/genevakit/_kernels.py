@@ -65,6 +65,7 @@ EXPORTS: dict[str, dict[str, tuple[str, ...]]] = {
         "lateral_minimum": (F, F, F, F, F, A2),
         "shifted_point": (F, F, F, F, F, F, F, F, F),
         "flank_path_points": (A1, F, F, F, B, A2, A2),
+        "flank_points_xy": (A1, F, F, F, B, A2, B, A2, F),
     },
     "genevakit.distance": {
         "points_to_polyline": (A2, A2, F),

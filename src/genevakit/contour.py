@@ -32,7 +32,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .entry_gap import designed_gap
 from .errors import ParameterError
-from .pin_path import flank_path_points, lateral_minimum, path_points
+from .pin_path import flank_path_points, flank_points_xy, lateral_minimum, path_points
 from .program import MotionProgram
 from .units import MM_PER_M
 
@@ -164,9 +164,13 @@ def flank_path(program: MotionProgram, alpha: ArrayLike) -> PathGeometry:
 
 
 def flank_points(program: MotionProgram, alpha: ArrayLike) -> NDArray[np.float64]:
-    """Points of the +y (driving) flank at crank angles alpha <= 0, shape (2, n). [m]"""
+    """Points of the +y (driving) flank at crank angles alpha <= 0, shape (2, n): the offset
+    by r + e/2 of :func:`flank_path` (:meth:`PathGeometry.offset`), in one compiled pass
+    (:func:`genevakit.pin_path.flank_points_xy`). [m]"""
     d = program.design
-    return flank_path(program, alpha).offset(d.r + 0.5 * d.e)
+    al = np.ascontiguousarray(np.atleast_1d(np.asarray(alpha, dtype=float)).reshape(-1))
+    return flank_points_xy(al, d.a, d.b, d.alpha_p, program.curved, program.path_table,
+                           program.compensated, program.shift_table, d.r + 0.5 * d.e)
 
 
 def offset_polar(rho: ArrayLike, theta: ArrayLike, gamma: ArrayLike,

@@ -220,6 +220,40 @@ def flank_path_points(alpha: np.ndarray, a: float, b: float, alpha_p: float, cur
 
 
 @njit(cache=True)
+def flank_points_xy(alpha: np.ndarray, a: float, b: float, alpha_p: float, curved: bool,
+                    table: np.ndarray, shifted: bool, shift: np.ndarray,
+                    distance: float) -> np.ndarray:
+    """Points at ``distance`` along the unit normal of the flank's generating path (the pin
+    path, shifted by ``shift`` on the curved entry section when ``shifted``) at crank angles
+    alpha <= 0: the +y flank for distance r + e/2; shape (2, n). [m]
+
+    The normal is the unit tangent C'/|C'| turned by -90 deg; where C' vanishes (the slot
+    bottom, alpha = 0) the tangent's limit -C''/|C''| (+C''/|C''| for alpha > 0), as
+    :attr:`genevakit.contour.PathGeometry.tangent`.
+    """
+    n = alpha.shape[0]
+    out = np.empty((2, n))
+    for i in range(n):
+        al = alpha[i]
+        x, y, x1, y1, x2, y2 = path_point(al, a, b, alpha_p, curved, table)
+        if shifted and curved and al < -alpha_p:
+            h, h1, h2, _, _ = law_derivative(shift, al)
+            x, y, x1, y1, x2, y2 = shifted_point(x, y, x1, y1, x2, y2, h, h1, h2)
+        n1 = math.hypot(x1, y1)
+        if n1 <= 1e-12 * math.hypot(x, y):  # flat: the tangent's limit
+            side = -1.0 if al <= 0.0 else 1.0
+            n2 = math.hypot(x2, y2)
+            tx = side * x2 / n2
+            ty = side * y2 / n2
+        else:
+            tx = x1 / n1
+            ty = y1 / n1
+        out[0, i] = x + distance * ty
+        out[1, i] = y - distance * tx
+    return out
+
+
+@njit(cache=True)
 def _store(out: np.ndarray, i: int, x: float, y: float, x1: float, y1: float, x2: float,
            y2: float) -> None:
     """Point i of a (3, 2, n) path array: the point and its first two derivatives."""

@@ -18,6 +18,7 @@ with g = 1/2, x/3, y/3, x^2/4, y^2/4 for the area, first moments and second mome
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
@@ -170,9 +171,10 @@ class Arc:
 
     def points(self, tol: float) -> NDArray[np.float64]:
         n = self.segments_for(tol)
-        t = self.start_angle + self.sweep * np.linspace(0.0, 1.0, n + 1)
-        p = np.column_stack([self.center[0] + self.radius * np.cos(t),
-                             self.center[1] + self.radius * np.sin(t)])
+        t = self.start_angle + self.sweep * (np.arange(n + 1) * (1.0 / n))  # linspace's steps
+        p = np.empty((n + 1, 2))
+        p[:, 0] = self.center[0] + self.radius * np.cos(t)
+        p[:, 1] = self.center[1] + self.radius * np.sin(t)
         p[0], p[-1] = self.start, self.end
         return p
 
@@ -226,7 +228,18 @@ class Polyline:
     @classmethod
     def from_array(cls, p: NDArray[np.float64], chord_error: float = 0.0,
                    label: str = "") -> Polyline:
-        return cls(tuple((float(x), float(y)) for x, y in p), chord_error, label)
+        arr = np.array(p, dtype=float)
+        out = cls(tuple(map(tuple, arr.tolist())), chord_error, label)
+        arr.flags.writeable = False
+        out.__dict__["array"] = arr  # the cached_property below, already known
+        return out
+
+    @functools.cached_property
+    def array(self) -> NDArray[np.float64]:
+        """The vertices as a read-only (k, 2) array (computed once). [mm]"""
+        arr = np.asarray(self.vertices, dtype=float)
+        arr.flags.writeable = False
+        return arr
 
     @property
     def start(self) -> Point:
@@ -237,25 +250,26 @@ class Polyline:
         return self.vertices[-1]
 
     def points(self, tol: float) -> NDArray[np.float64]:
-        return np.asarray(self.vertices, dtype=float)
+        return self.array.copy()
 
     def reversed(self) -> Polyline:
-        return Polyline(self.vertices[::-1], self.chord_error, self.label)
+        return Polyline.from_array(self.array[::-1], self.chord_error, self.label)
 
     def transformed(self, angle: float, offset: Point = (0.0, 0.0)) -> Polyline:
-        p = np.asarray(self.vertices) @ _rot(angle).T + np.asarray(offset)
+        p = self.array @ _rot(angle).T + np.asarray(offset)
         return Polyline.from_array(p, self.chord_error, self.label)
 
     def mirrored_y(self) -> Polyline:
-        return Polyline(tuple((x, -y) for x, y in self.vertices), self.chord_error, self.label)
+        return Polyline.from_array(self.array * np.array([1.0, -1.0]), self.chord_error,
+                                   self.label)
 
     def integrals(self) -> NDArray[np.float64]:
-        return _segment_integrals(np.asarray(self.vertices, dtype=float))
+        return _segment_integrals(self.array)
 
     @property
     def length(self) -> float:
-        p = np.asarray(self.vertices)
-        return float(np.hypot(*np.diff(p, axis=0).T).sum())
+        p = self.array
+        return float(np.hypot(p[1:, 0] - p[:-1, 0], p[1:, 1] - p[:-1, 1]).sum())
 
 
 Primitive = Line | Arc | Polyline
