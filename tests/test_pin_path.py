@@ -102,3 +102,75 @@ def test_table_validation():
         law_table(np.array([0.0, -1.0]), np.array([[1.0, 2.0]]))
     with pytest.raises(ValueError, match="expected 3"):
         law_table(np.array([0.0, 1.0]), np.array([[1.0], [2.0]]))
+
+
+@pytest.mark.parametrize("design", [STANDARD, PAPER], ids=["standard", "paper_b92"])
+@pytest.mark.parametrize("kind", ["classic", "combined"])
+def test_third_derivative_is_the_derivative_of_the_second(design, kind):
+    # path_point3's C''' (the foot-point solve's Taylor finish) against central differences
+    # of its own C'' (step 1e-5 rad: truncation ~1e-10 C'''''), entry and exit, curved and
+    # straight sections
+    from genevakit.pin_path import path_point, path_point3
+
+    program = make_program(design, kind)
+    h = 1e-5
+    args = (design.a, design.b, design.alpha_p, program.curved, program.path_table)
+    alphas = [x for x in np.linspace(-design.alpha0 + 2 * h, design.alpha0 - 2 * h, 61)
+              if abs(abs(x) - design.alpha_p) > 2 * h and abs(x) > 2 * h]
+    for al in alphas:
+        got = path_point3(al, *args)
+        assert got[:6] == path_point(al, *args)
+        plus, minus = path_point3(al + h, *args), path_point3(al - h, *args)
+        for k in (0, 1):
+            d3 = (plus[4 + k] - minus[4 + k]) / (2 * h)
+            assert abs(got[6 + k] - d3) < 1e-8 * design.a, (al, k)
+
+
+@pytest.mark.parametrize("h_scale", [0.0, 1.0])
+def test_shifted_point_derivatives(h_scale):
+    # the shifted path C + h n against central differences of itself: its C' and C'' exact,
+    # its C''' exactly that minus the term it omits, h n''' (n''' of the unit normal by a
+    # difference here); with h = 0 the path itself, to the bit
+    from genevakit.pin_path import path_point3, shifted_point
+
+    d = STANDARD
+    program = make_program(d, "combined")
+    args = (d.a, d.b, d.alpha_p, True, program.path_table)
+
+    def shifted(al: float):
+        u = al + d.alpha0
+        hh = h_scale * 5e-5 * np.array([np.sin(3 * u), 3 * np.cos(3 * u), -9 * np.sin(3 * u),
+                                        -27 * np.cos(3 * u)])
+        return shifted_point(*path_point3(al, *args), *hh)
+
+    def hh0(al: float) -> float:
+        return h_scale * 5e-5 * np.sin(3 * (al + d.alpha0))
+
+    def normal(al: float) -> np.ndarray:
+        x1, y1 = path_point3(al, *args)[2:4]
+        return np.array([y1, -x1]) / np.hypot(x1, y1)
+
+    def normal3(al: float, s: float = 1e-3) -> np.ndarray:
+        return (normal(al + 2 * s) - 2 * normal(al + s) + 2 * normal(al - s)
+                - normal(al - 2 * s)) / (2 * s**3)
+
+    step = 1e-5
+    shift_part: list[float] = []
+    for al in np.linspace(-d.alpha0 + 0.01, -d.alpha_p - 0.01, 25):
+        got = shifted(al)
+        if h_scale == 0.0:
+            assert got == path_point3(al, *args)
+            continue
+        plus, minus = shifted(al + step), shifted(al - step)
+        plain = path_point3(al, *args)
+        for k in range(3):  # C', C'', C''' from the differences of C, C', C''
+            for xy in (0, 1):
+                diff = (plus[2 * k + xy] - minus[2 * k + xy]) / (2 * step)
+                err = abs(got[2 * k + 2 + xy] - diff)
+                if k < 2:
+                    assert err < 1e-9 * d.a, (al, k, xy)
+                else:
+                    omitted = hh0(al) * normal3(al)[xy]
+                    assert abs(got[6 + xy] + omitted - diff) < 1e-7 * d.a, (al, xy)
+                    shift_part.append(abs(got[6 + xy] - plain[6 + xy]))
+    assert h_scale == 0.0 or max(shift_part) > 1e-3  # not vacuous: the shift's terms count

@@ -139,14 +139,34 @@ def path_point(alpha: float, a: float, b: float, alpha_p: float, curved: bool,
     r"""Pin centre C, C', C'' in the wheel frame at crank angle alpha: (x, y, x', y', x'', y'').
 
     [m, m/rad, m/rad^2]; ``curved``: the slot has a curved section (|alpha| > alpha_p uses the
-    law table), else psi = 0.
+    law table), else psi = 0. The first six values of :func:`path_point3`.
+    """
+    x, y, x1, y1, x2, y2, _, _ = path_point3(alpha, a, b, alpha_p, curved, table)
+    return x, y, x1, y1, x2, y2
+
+
+@njit(cache=True)
+def path_point3(alpha: float, a: float, b: float, alpha_p: float, curved: bool,
+                table: np.ndarray) -> tuple[float, float, float, float, float, float, float,
+                                            float]:
+    r"""Pin centre C and its first three alpha-derivatives in the wheel frame at crank angle
+    alpha: (x, y, x', y', x'', y'', x''', y'''). [m, m/rad, m/rad^2, m/rad^3]
 
     On the curved section eq. (15) is evaluated as the kinematic inversion it describes: the
     pin's fixed-frame position :math:`P = (a - b\cos\alpha, b\sin\alpha)` rotated by
     :math:`-\beta`, :math:`C = R(-\beta) P`, whose polar angle is :math:`\varphi - \beta`
-    with the :math:`\varphi` of eq. (1); with :math:`K P = (P_y, -P_x)`,
-    :math:`C' = R(-\beta)(P' + \beta' K P)` and
-    :math:`C'' = R(-\beta)(P'' + 2\beta' K P' + \beta'' K P - \beta'^2 P)`.
+    with the :math:`\varphi` of eq. (1). With :math:`K v = (v_y, -v_x)`,
+    :math:`(R(-\beta) v)' = R(-\beta)(v' + \beta' K v)`, so the k-th derivative of C is
+    :math:`R(-\beta) U_k`:
+
+    .. math:: U_1 = P' + \beta' K P, \quad
+              U_2 = P'' + 2\beta' K P' + \beta'' K P - \beta'^2 P, \quad
+              U_3 = U_2' + \beta' K U_2,
+
+    :math:`U_2' = P^{(3)} + 2\beta' K P'' + 3\beta'' K P' + \beta^{(3)} K P -
+    2\beta'\beta'' P - \beta'^2 P'`, with :math:`P^{(3)} = -P'`. On the straight section
+    :math:`C = (\rho, 0)` with :math:`\rho\rho'' = ab\cos\alpha - \rho'^2` and
+    :math:`\rho\rho^{(3)} = -ab\sin\alpha - 3\rho'\rho''`.
     """
     s = math.sin(alpha)
     c = math.cos(alpha)
@@ -154,11 +174,12 @@ def path_point(alpha: float, a: float, b: float, alpha_p: float, curved: bool,
         r0 = math.sqrt(a * a + b * b - 2.0 * a * b * c)  # (15), psi = 0
         r1 = a * b * s / r0
         r2 = (a * b * c - r1 * r1) / r0
-        return r0, 0.0, r1, 0.0, r2, 0.0
+        r3 = (-a * b * s - 3.0 * r1 * r2) / r0
+        return r0, 0.0, r1, 0.0, r2, 0.0, r3, 0.0
     if alpha < 0.0:
-        q0, q1, q2, _, _ = law_derivative(table, alpha)
+        q0, q1, q2, q3, _ = law_derivative(table, alpha)
     else:  # exit: beta(alpha) = -P(-alpha) (the motion is odd in alpha)
-        q0, q1, q2, _, _ = law_derivative(table, -alpha)
+        q0, q1, q2, q3, _ = law_derivative(table, -alpha)
         q0 = -q0
         q2 = -q2
     px = a - b * c
@@ -171,34 +192,51 @@ def path_point(alpha: float, a: float, b: float, alpha_p: float, curved: bool,
     u1y = p1y - q1 * px
     u2x = p2x + 2.0 * q1 * p1y + q2 * py - q1 * q1 * px
     u2y = p2y - 2.0 * q1 * p1x - q2 * px - q1 * q1 * py
+    # U2' (P''' = -P'), then U3 = U2' + q1 K U2
+    v3x = -p1x + 2.0 * q1 * p2y + 3.0 * q2 * p1y + q3 * py - 2.0 * q1 * q2 * px - q1 * q1 * p1x
+    v3y = -p1y - 2.0 * q1 * p2x - 3.0 * q2 * p1x - q3 * px - 2.0 * q1 * q2 * py - q1 * q1 * p1y
+    u3x = v3x + q1 * u2y
+    u3y = v3y - q1 * u2x
     cb = math.cos(q0)
     sb = math.sin(q0)
     return (cb * px + sb * py, -sb * px + cb * py, cb * u1x + sb * u1y, -sb * u1x + cb * u1y,
-            cb * u2x + sb * u2y, -sb * u2x + cb * u2y)
+            cb * u2x + sb * u2y, -sb * u2x + cb * u2y, cb * u3x + sb * u3y,
+            -sb * u3x + cb * u3y)
 
 
 @njit(cache=True)
-def shifted_point(x: float, y: float, x1: float, y1: float, x2: float, y2: float, h: float,
-                  h1: float, h2: float) -> tuple[float, float, float, float, float, float]:
-    r"""A path point and its alpha-derivatives moved by h along the unit normal.
+def shifted_point(x: float, y: float, x1: float, y1: float, x2: float, y2: float, x3: float,
+                  y3: float, h: float, h1: float, h2: float,
+                  h3: float) -> tuple[float, float, float, float, float, float, float, float]:
+    r"""A path point and its first three alpha-derivatives moved by h along the unit normal.
 
-    With the unit tangent :math:`T = C'/|C'|` and the normal :math:`n = (T_y, -T_x)` (+y on
-    the entry path), :math:`T' = (C'' - T (T\cdot C''))/|C'|`, :math:`n' = (T'_y, -T'_x)`:
+    With :math:`L = |C'|`, the unit tangent :math:`T = C'/L` and the normal
+    :math:`n = (T_y, -T_x)` (+y on the entry path), from :math:`C' = L T`:
+    :math:`L' = T\cdot C''`, :math:`T' = (C'' - L' T)/L`,
+    :math:`L'' = T'\cdot C'' + T\cdot C^{(3)}`,
+    :math:`T'' = (C^{(3)} - L'' T - 2 L' T')/L`, and n', n'' likewise turned:
 
     .. math:: \tilde C = C + h n, \quad \tilde C' = C' + h' n + h n', \quad
-              \tilde C'' \approx C'' + h'' n + 2 h' n'
+              \tilde C'' = C'' + h'' n + 2 h' n' + h n'', \\
+              \tilde C^{(3)} \approx C^{(3)} + h^{(3)} n + 3 h'' n' + 3 h' n''
 
-    The second derivative omits :math:`h n''` (|h| <= e/2: a relative error ~1e-4 in a
-    Newton Jacobian, which only slows its last digit); point and first derivative are exact.
+    The third derivative omits :math:`h n^{(3)}` (|h| <= e/2); the others are exact. With
+    h identically zero the path comes back unchanged, to the bit.
     """
     ln = math.sqrt(x1 * x1 + y1 * y1)
     tx = x1 / ln
     ty = y1 / ln
-    tc = tx * x2 + ty * y2
-    dtx = (x2 - tx * tc) / ln
-    dty = (y2 - ty * tc) / ln
-    return (x + h * ty, y - h * tx, x1 + h1 * ty + h * dty, y1 - h1 * tx - h * dtx,
-            x2 + h2 * ty + 2.0 * h1 * dty, y2 - h2 * tx - 2.0 * h1 * dtx)
+    l1 = tx * x2 + ty * y2
+    dtx = (x2 - l1 * tx) / ln
+    dty = (y2 - l1 * ty) / ln
+    l2 = dtx * x2 + dty * y2 + tx * x3 + ty * y3
+    ddtx = (x3 - l2 * tx - 2.0 * l1 * dtx) / ln
+    ddty = (y3 - l2 * ty - 2.0 * l1 * dty) / ln
+    return (x + h * ty, y - h * tx,
+            x1 + h1 * ty + h * dty, y1 - h1 * tx - h * dtx,
+            x2 + h2 * ty + 2.0 * h1 * dty + h * ddty, y2 - h2 * tx - 2.0 * h1 * dtx - h * ddtx,
+            x3 + h3 * ty + 3.0 * h2 * dty + 3.0 * h1 * ddty,
+            y3 - h3 * tx - 3.0 * h2 * dtx - 3.0 * h1 * ddtx)
 
 
 @njit(cache=True)
@@ -211,10 +249,11 @@ def flank_path_points(alpha: np.ndarray, a: float, b: float, alpha_p: float, cur
     out = np.empty((3, 2, n))
     for i in range(n):
         al = alpha[i]
-        x, y, x1, y1, x2, y2 = path_point(al, a, b, alpha_p, curved, table)
+        x, y, x1, y1, x2, y2, x3, y3 = path_point3(al, a, b, alpha_p, curved, table)
         if curved and al < -alpha_p:
-            h, h1, h2, _, _ = law_derivative(shift, al)
-            x, y, x1, y1, x2, y2 = shifted_point(x, y, x1, y1, x2, y2, h, h1, h2)
+            h, h1, h2, h3, _ = law_derivative(shift, al)
+            x, y, x1, y1, x2, y2, _, _ = shifted_point(x, y, x1, y1, x2, y2, x3, y3, h, h1,
+                                                       h2, h3)
         _store(out, i, x, y, x1, y1, x2, y2)
     return out
 
@@ -235,10 +274,11 @@ def flank_points_xy(alpha: np.ndarray, a: float, b: float, alpha_p: float, curve
     out = np.empty((2, n))
     for i in range(n):
         al = alpha[i]
-        x, y, x1, y1, x2, y2 = path_point(al, a, b, alpha_p, curved, table)
+        x, y, x1, y1, x2, y2, x3, y3 = path_point3(al, a, b, alpha_p, curved, table)
         if shifted and curved and al < -alpha_p:
-            h, h1, h2, _, _ = law_derivative(shift, al)
-            x, y, x1, y1, x2, y2 = shifted_point(x, y, x1, y1, x2, y2, h, h1, h2)
+            h, h1, h2, h3, _ = law_derivative(shift, al)
+            x, y, x1, y1, _, _, _, _ = shifted_point(x, y, x1, y1, x2, y2, x3, y3, h, h1, h2,
+                                                     h3)
         n1 = math.hypot(x1, y1)
         if n1 <= 1e-12 * math.hypot(x, y):  # flat: the tangent's limit
             side = -1.0 if al <= 0.0 else 1.0

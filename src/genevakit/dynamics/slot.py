@@ -42,18 +42,23 @@ import math
 import numpy as np
 
 from .._kernels import njit  # the AOT module or numba's JIT: see _kernels
-from ..pin_path import law_derivative, path_point, shifted_point
+from ..pin_path import law_derivative, path_point3, shifted_point
 from ..program import MotionProgram
 
-#: Newton iterations of the foot-point solve (converges in 1-2 from the radial guess).
+#: Newton iterations of the foot-point solve. From the radial guess it takes one path
+#: evaluation in a run: the pin stays within the clearance of its path, and |P| = rho(alpha)
+#: puts the guess at the crank angle, within 4e-5 rad of the foot point (paper example).
 NEWTON_ITERATIONS = 8
 #: When a Newton update d is below this, it is the last: the path at the updated foot point
-#: is taken from the Taylor series at the point just evaluated, C + d C' + d^2 C'' / 2 and
-#: C' + d C'' (remainders |C'''| d^3 / 6 and |C'''| d^2 / 2: below 1e-15 m and 1e-10 of the
-#: normal for |C'''| < 1 m/rad^3), instead of evaluating the path once more. The foot point
-#: is then good to ~d^2 (quadratic convergence), and since the distance to a parallel curve
-#: is stationary there its error costs ~ |C'|^2 kappa d^4 / 2, nothing. [rad]
-NEWTON_TOLERANCE = 1e-5
+#: is taken from the Taylor series at the point just evaluated (to the third derivative,
+#: from :func:`genevakit.pin_path.path_point3`; a compensated entry's shifted path from
+#: :func:`genevakit.pin_path.shifted_point`) instead of evaluating the path once more. The
+#: remainders, |C''''| d^4 / 24 in the point and |C''''| d^3 / 6 in the tangent, are below
+#: 1e-17 m and 1e-13 for |C''''| < 1 m/rad^4 (the shifted path's third derivative omits
+#: h n''': with |h| <= e/2 another ~1e-16 m and ~1e-10). The foot point is then good to
+#: ~d^2 (quadratic convergence), and since the distance to a parallel curve is stationary
+#: there its error costs ~ |C'|^2 kappa d^4 / 2, nothing. [rad]
+NEWTON_TOLERANCE = 1e-4
 
 #: Relative tolerance of the mouth test: a foot point on the mouth itself (to round-off) is
 #: still on the flank.
@@ -113,14 +118,15 @@ def flank_offset(px: float, py: float, a: float, b: float, alpha0: float, alpha_
         al = -alpha_p
     x = y = x1 = y1 = 0.0
     foot = al
-    # one path_point call site (the kernel is inlined wherever it is called: a second site
+    # one path_point3 call site (the kernel is inlined wherever it is called: a second site
     # would double the compile time of every caller); the extra pass evaluates the point of
     # the last update when Newton has not stopped by itself
     for it in range(NEWTON_ITERATIONS + 1):
-        x, y, x1, y1, x2, y2 = path_point(al, a, b, alpha_p, curved, table)
+        x, y, x1, y1, x2, y2, x3, y3 = path_point3(al, a, b, alpha_p, curved, table)
         if shifted and al < -alpha_p:
-            h, h1, h2, _, _ = law_derivative(shift, al)
-            x, y, x1, y1, x2, y2 = shifted_point(x, y, x1, y1, x2, y2, h, h1, h2)
+            h, h1, h2, h3, _ = law_derivative(shift, al)
+            x, y, x1, y1, x2, y2, x3, y3 = shifted_point(x, y, x1, y1, x2, y2, x3, y3, h, h1,
+                                                         h2, h3)
         if it == NEWTON_ITERATIONS:
             break
         dx = px - x
@@ -129,11 +135,12 @@ def flank_offset(px: float, py: float, a: float, b: float, alpha0: float, alpha_
         fp = -(x1 * x1 + y1 * y1) + dx * x2 + dy * y2
         step = f / fp
         foot = al - step
-        if abs(step) < NEWTON_TOLERANCE:  # the last update, by Taylor (see NEWTON_TOLERANCE)
-            x -= step * (x1 - 0.5 * step * x2)
-            y -= step * (y1 - 0.5 * step * y2)
-            x1 -= step * x2
-            y1 -= step * y2
+        if abs(step) < NEWTON_TOLERANCE:  # the last update, by Taylor (see there)
+            d = -step
+            x += d * (x1 + d * (0.5 * x2 + d * x3 / 6.0))
+            y += d * (y1 + d * (0.5 * y2 + d * y3 / 6.0))
+            x1 += d * (x2 + 0.5 * d * x3)
+            y1 += d * (y2 + 0.5 * d * y3)
             break
         al = foot
     # where the foot point lies: from the Newton estimate, accurate to ~step^2
