@@ -148,7 +148,9 @@ def _merge_lines(items: list[Primitive]) -> list[Primitive]:
 
 def _mirror_chain(items: list[Primitive]) -> list[Primitive]:
     """The chain mirrored about the x axis and traversed backwards."""
-    return [it.mirrored_y().reversed() for it in items[::-1]]
+    return [Polyline.from_array(it.array[::-1] * np.array([1.0, -1.0]), it.chord_error,
+                                it.label) if isinstance(it, Polyline)
+            else it.mirrored_y().reversed() for it in items[::-1]]
 
 
 def _flank_half(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters,
@@ -282,7 +284,8 @@ def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters
     curved = any(isinstance(it, Polyline) and it.label == "flank" for it in half)
     flank_err = max([it.chord_error for it in half if isinstance(it, Polyline)], default=0.0)
     corner = np.asarray(half[-1].end)
-    pts = np.concatenate([it.points(prm.chord_tolerance_mm) for it in half])
+    drawn = [it.points(prm.chord_tolerance_mm) for it in half]  # as drawn
+    pts = np.concatenate(drawn)
     polar = np.arctan2(pts[:, 1], pts[:, 0])
     if polar.max() >= math.pi / z:
         raise ParameterError(
@@ -295,8 +298,8 @@ def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters
     # the slot's distance from the lock centre: its lines and arcs as drawn (at the drawing's
     # tolerance), the curved flank exactly, so that the locking arc does not depend on how
     # finely the flank was sampled
-    exact = [it for it in half if not (isinstance(it, Polyline) and it.label == "flank")]
-    fine = np.concatenate([it.points(prm.chord_tolerance_mm) for it in exact])
+    fine = np.concatenate([q for it, q in zip(half, drawn, strict=True)
+                           if not (isinstance(it, Polyline) and it.label == "flank")])
     d_slot = min(float(np.min(np.hypot(*(fine - center).T))),
                  float(shapely.distance(shapely.Point(center), LineString(fine))))
     nodes = None
