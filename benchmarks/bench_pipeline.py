@@ -25,6 +25,9 @@ def main() -> None:
     keys = tomllib.loads(EXAMPLE.read_text())
     keys["synthesis"].pop("coefficients")
     given = dict(keys, dynamics={"wheel_inertia_kg_m2": 0.78})
+    # a design study's choice: tolerance 1e-5, within 0.02 % on Table 2 (README,
+    # work-precision)
+    study = dict(keys, dynamics={"tolerance": 1e-5})
 
     def one(kind: str, k: dict) -> None:
         g = Geneva(**k)
@@ -42,9 +45,10 @@ def main() -> None:
     best = best_of_interleaved({
         "new": lambda: one("combined", keys), "comb": lambda: one("combined", given),
         "clas": lambda: one("classic", given), "clas_j": lambda: one("classic", keys),
-        "j": lambda: Geneva(**keys).wheel_inertia("combined")}, 100)
-    t_new, t_comb, t_clas, t_clas_j, t_j = (best[k] for k in ("new", "comb", "clas", "clas_j",
-                                                               "j"))
+        "j": lambda: Geneva(**keys).wheel_inertia("combined"),
+        "study": lambda: one("combined", study)}, 100)
+    t_new, t_comb, t_clas, t_clas_j, t_j, t_study = (
+        best[k] for k in ("new", "comb", "clas", "clas_j", "j", "study"))
     t_design = best_of(design_work, 15)
     print("pipeline benchmarks (paper example, b = 92 mm; best of 100 interleaved rounds)")
     print(f"  new design end to end, combined, default J  {t_new * 1e3:8.2f} ms "
@@ -54,6 +58,8 @@ def main() -> None:
     print(f"  classic, J given                            {t_clas * 1e3:8.2f} ms "
           f"(combined / classic = {t_comb / t_clas:.2f})")
     print(f"  classic, default J                          {t_clas_j * 1e3:8.2f} ms")
+    print(f"  new design end to end at tolerance 1e-5     {t_study * 1e3:8.2f} ms "
+          f"({1 / t_study:.0f} per second)")
     print(f"  the wheel's J from its outline alone        {t_j * 1e3:8.2f} ms")
     print(f"  design command work (both slots)            {t_design * 1e3:8.2f} ms")
 
