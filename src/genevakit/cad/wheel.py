@@ -108,10 +108,7 @@ class WheelGeometry:
 def _flank_fn(program: MotionProgram) -> CurveFn:
     """The +y flank (the pin path's offset by r + e/2, or a compensated entry's) in mm."""
     def fn(alpha: NDArray[np.float64]) -> NDArray[np.float64]:
-        # contour.PathGeometry.tangent divides by |x''| for its flat-point limit even where it
-        # is not used (and |x''| = 0 at alpha = 0 on a straight slot): silence that warning
-        with np.errstate(invalid="ignore", divide="ignore"):
-            return np.asarray(flank_points(program, alpha).T * MM_PER_M, dtype=float)
+        return flank_points(program, alpha).T * MM_PER_M
     return fn
 
 
@@ -467,7 +464,8 @@ def wheel_integrals(design: GenevaDesign, program: MotionProgram,
     """
     pitch = _pitch(design, program, prm, 0.0)  # the flank at TOPOLOGY_POINTS
     tol = max(prm.chord_tolerance_mm, TOPOLOGY_ARC_TOLERANCE_MM)  # arcs, for the topology
-    chain = LineString(np.concatenate([it.points(tol)[:-1] for it in pitch.unit]
+    chain = LineString(np.concatenate([(it.array if isinstance(it, Polyline)
+                                        else it.points(tol))[:-1] for it in pitch.unit]
                                       + [[pitch.unit[-1].end]]))
     if not chain.is_simple:  # the rest of the outline repeats it within its own pitch
         pitch = _pitch(design, program, prm)  # at the drawing's tolerance before giving up
