@@ -4,7 +4,7 @@ For 40 valid designs drawn at random (z 4..16, a 100..600 mm, pin 10..40 % of it
 e 0.02..0.2 mm, alpha_p 5..60 % of alpha0, 10..150 rpm; the drawn wheel's J), both slots:
 the largest relative error of eps_a..eps_d and the impact speeds at tolerances 1e-4, 1e-5 and
 1e-6 against a run at 1e-10, and the steps taken. Prints the median, 90th percentile and
-largest error per tolerance and the worst designs. One core, ~4 minutes.
+largest error per tolerance and the worst designs. One core, ~1.5 minutes.
 
 Run: ``.venv/bin/python benchmarks/study_tolerance.py [SEED]`` (not part of ``make bench``).
 """
