@@ -259,8 +259,10 @@ def test_the_wheels_j_is_the_limit_of_the_drawn_parts(changes) -> None:
 def test_nearest_point_of_the_flank_against_a_bounded_minimisation(changes) -> None:
     # the locking arc's radius comes from the distance of its centre to the curved flank:
     # found on the flank's interpolant and refined on the exact curve, it must equal the
-    # minimum scipy's bounded search finds on the exact curve, and the returned nodes are
-    # the flank at the quadrature's Chebyshev points
+    # minimum scipy's bounded search finds on the exact curve (or an end's distance) for any
+    # point 1 mm or more away -- the lock centre, points beyond and just inside either end,
+    # random points -- and never fall below it; the returned nodes are the flank at the
+    # quadrature's Chebyshev points
     import math
 
     from scipy.optimize import minimize_scalar
@@ -280,8 +282,18 @@ def test_nearest_point_of_the_flank_against_a_bounded_minimisation(changes) -> N
     fn = _flank_fn(prog)
     s0, s1 = d.alpha_p, d.alpha0
     a, z = d.center_distance_mm, d.slots
+    # beyond each end of the flank (the nearest point is the end), and just inside each end
+    ends = [fn(np.array([-s]))[0] for s in (s0, s1)]
+    out = [ends[1] + 3.0 * (ends[1] - ends[0]) / np.hypot(*(ends[1] - ends[0])),
+           ends[0] - 3.0 * (ends[1] - ends[0]) / np.hypot(*(ends[1] - ends[0]))]
+    near = [fn(np.array([-(s1 - 1e-3 * (s1 - s0))]))[0] + np.array([0.0, 2.0]),
+            fn(np.array([-(s0 + 1e-3 * (s1 - s0))]))[0] + np.array([0.0, 2.0])]
+    rng = np.random.default_rng(5)  # and points 0.5 .. 50 mm off random points of the flank
+    rand = [fn(np.array([-rng.uniform(s0, s1)]))[0]
+            + rng.uniform(0.5, 50.0) * np.array([math.cos(t), math.sin(t)])
+            for t in rng.uniform(0.0, 2.0 * math.pi, 12)]
     for point in (np.array([a * math.cos(math.pi / z), a * math.sin(math.pi / z)]),
-                  np.array([0.5 * a, 0.3 * a]), np.array([2.0 * a, -a])):
+                  np.array([0.5 * a, 0.3 * a]), np.array([2.0 * a, -a]), *out, *near, *rand):
         got, nodes = _nearest_on_flank(prog, s0, s1, point)
 
         def dist(s: float, point: np.ndarray = point) -> float:
@@ -290,6 +302,8 @@ def test_nearest_point_of_the_flank_against_a_bounded_minimisation(changes) -> N
         ref = minimize_scalar(dist, bounds=(s0, s1), method="bounded",
                               options={"xatol": 1e-12})
         want = min(ref.fun, dist(s0), dist(s1))
-        assert got == pytest.approx(want, abs=1e-9)
+        assert got >= want - 1e-12  # a distance to points of the curve: never below the true one
+        if want >= 1.0:  # its domain: a point a wall thickness or more from the flank
+            assert got == pytest.approx(want, abs=1e-9)
         x = _quadrature_matrices(FLANK_NODES)[0]
         assert np.array_equal(nodes, fn(-(0.5 * (s0 + s1) + 0.5 * (s1 - s0) * x)))

@@ -365,31 +365,44 @@ def _nearest_on_flank(program: MotionProgram, s0: float, s1: float,
     """Smallest distance from ``point`` to the exact curved flank fn(-s), s in [s0, s1], and
     the flank at the FLANK_NODES Chebyshev points of [s0, s1] it was found from (reused by
     :func:`_flank_invariants`). The nearest of 65 points of the flank's Chebyshev interpolant
-    (spectrally accurate on a polynomial law), the vertex of the parabola through it and its
-    neighbours, again through three points of the exact curve 16 times closer around that
-    vertex, and the exact curve at the last vertex (the distance is smooth and stationary
-    there: exact to ~1e-10 mm). [mm]"""
+    (spectrally accurate on a polynomial law), 17 points of the exact curve in its bracket,
+    the vertex of the parabola through the best three, again through three points 16 times
+    closer, and the exact curve at the last vertex and at both ends (the distance is smooth
+    and stationary at an interior minimum; at an end it may be flat to third order, as it is
+    for the locking arc's centre in the paper's example): exact to ~1e-10 mm for a point 1 mm
+    or more from the flank (the locking arc's centre is a wall thickness away); nearer, where
+    the distance has a sharp minimum, an upper bound. [mm]"""
     fn = _flank_fn(program)
     x, _, _, _ = _quadrature_matrices(FLANK_NODES)
     mid, half = 0.5 * (s0 + s1), 0.5 * (s1 - s0)
     pts = fn(-(mid + half * x))
     grid, to_grid = _interpolant_grid(FLANK_NODES)
     dist = np.hypot(*(to_grid @ pts - point).T)
+    # the bracket of the best grid point on the exact curve (17 points), then twice the vertex
+    # of the parabola through the best three, the second time through three points 16 times
+    # closer; finally the exact curve at the last vertex and at both ends
     k = int(np.argmin(dist))
-    h = grid[1] - grid[0]
-    if k == 0 or k == grid.size - 1:  # at an end of the flank: that end, exactly
-        return float(np.hypot(*(fn(np.array([-(s0 if k == 0 else s1)]))[0] - point))), pts
-    u = grid[k]
-    for _ in range(2):
-        d0, d1, d2 = dist[k - 1], dist[k], dist[k + 1]
+    lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, grid.size - 1)]
+    us = np.linspace(lo, hi, 17)
+    d = np.hypot(*(fn(-(mid + half * us)) - point).T)
+    best = float(d.min())
+    j = min(max(int(np.argmin(d)), 1), us.size - 2)
+    u, h = us[j], us[1] - us[0]
+    d0, d1, d2 = d[j - 1], d[j], d[j + 1]
+    for level in range(2):
         curv = d0 - 2.0 * d1 + d2
         if curv > 0.0:
-            u = u + 0.5 * (d0 - d2) / curv * h
-        h /= 16.0
-        su = mid + half * np.clip(u + np.array([-h, 0.0, h]), -1.0, 1.0)
-        dist = np.hypot(*(fn(-su) - point).T)
-        k = 1
-    return float(min(dist)), pts
+            u = u + max(-1.0, min(1.0, 0.5 * (d0 - d2) / curv)) * h
+        u = min(max(u, -1.0), 1.0)
+        if level == 0:
+            h /= 16.0
+            su = mid + half * np.clip(u + np.array([-h, 0.0, h]), -1.0, 1.0)
+        else:  # the last vertex, and both ends (a minimum there may be flat)
+            su = np.array([mid + half * u, s0, s1])
+        d = np.hypot(*(fn(-su) - point).T)
+        best = min(best, float(d.min()))
+        d0, d1, d2 = d
+    return best, pts
 
 
 @functools.lru_cache(maxsize=4)
