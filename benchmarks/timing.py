@@ -13,13 +13,7 @@ def best_of(fn: Callable[[], object], repeats: int,
 
     The machine is shared and noisy: the best run is the least disturbed one.
     """
-    fn()  # warm-up (numba compilation, caches, imports)
-    times = []
-    for _ in range(repeats):
-        t0 = clock()
-        fn()
-        times.append(clock() - t0)
-    return min(times)
+    return best_of_interleaved({"fn": fn}, repeats, clock)["fn"]
 
 
 def best_of_interleaved(fns: dict[str, Callable[[], object]], repeats: int,

@@ -145,9 +145,7 @@ def _merge_lines(items: list[Primitive]) -> list[Primitive]:
 
 def _mirror_chain(items: list[Primitive]) -> list[Primitive]:
     """The chain mirrored about the x axis and traversed backwards."""
-    return [Polyline.from_array(it.array[::-1] * np.array([1.0, -1.0]), it.chord_error,
-                                it.label) if isinstance(it, Polyline)
-            else it.mirrored_y().reversed() for it in items[::-1]]
+    return [it.mirrored_y().reversed() for it in items[::-1]]
 
 
 def _flank_half(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters,
@@ -373,9 +371,8 @@ def _nearest_on_flank(program: MotionProgram, s0: float, s1: float,
     or more from the flank (the locking arc's centre is a wall thickness away); nearer, where
     the distance has a sharp minimum, an upper bound. [mm]"""
     fn = _flank_fn(program)
-    x, _, _, _ = _quadrature_matrices(FLANK_NODES)
     mid, half = 0.5 * (s0 + s1), 0.5 * (s1 - s0)
-    pts = fn(-(mid + half * x))
+    pts = _flank_nodes(program, s0, s1, FLANK_NODES)
     grid, to_grid = _interpolant_grid(FLANK_NODES)
     dist = np.hypot(*(to_grid @ pts - point).T)
     # the bracket of the best grid point on the exact curve (17 points), then twice the vertex
@@ -405,15 +402,31 @@ def _nearest_on_flank(program: MotionProgram, s0: float, s1: float,
     return best, pts
 
 
+def _flank_nodes(program: MotionProgram, s0: float, s1: float,
+                 nodes: int) -> NDArray[np.float64]:
+    """The exact curved flank fn(-s) at the Chebyshev points of [s0, s1], (nodes, 2). [mm]"""
+    x = _chebyshev(nodes)[0]
+    return _flank_fn(program)(-(0.5 * (s0 + s1) + 0.5 * (s1 - s0) * x))
+
+
+@functools.lru_cache(maxsize=4)
+def _chebyshev(nodes: int) -> tuple[NDArray[np.float64], ...]:
+    """Chebyshev points x of the first kind on [-1, 1], and the matrix that takes samples
+    there to the interpolant's Chebyshev coefficients."""
+    from numpy.polynomial import chebyshev as cheb
+
+    x = np.cos(np.pi * (np.arange(nodes) + 0.5) / nodes)
+    return x, np.linalg.inv(cheb.chebvander(x, nodes - 1))
+
+
 @functools.lru_cache(maxsize=4)
 def _interpolant_grid(nodes: int, n: int = 65) -> tuple[NDArray[np.float64], ...]:
     """n evenly spaced points of [-1, 1] and the matrix that takes samples at the Chebyshev
-    points of :func:`_quadrature_matrices` to the interpolant's values there."""
+    points (:func:`_chebyshev`) to the interpolant's values there."""
     from numpy.polynomial import chebyshev as cheb
 
     grid = np.linspace(-1.0, 1.0, n)
-    to_coeffs = np.linalg.inv(cheb.chebvander(_quadrature_matrices(nodes)[0], nodes - 1))
-    return grid, cheb.chebvander(grid, nodes - 1) @ to_coeffs
+    return grid, cheb.chebvander(grid, nodes - 1) @ _chebyshev(nodes)[1]
 
 
 #: Chebyshev points of the exact flank integrals (:func:`_flank_invariants`); the tests show
@@ -433,9 +446,9 @@ def _flank_invariants(program: MotionProgram, s0: float, s1: float,
     rotation-invariant forms of :func:`genevakit.cad.geometry.invariant_integrals`: x(s) and
     y(s) interpolated at Chebyshev points and differentiated as the interpolant, integrated by
     Gauss-Legendre. [mm^2, mm^4]"""
-    x, value, slope, w = _quadrature_matrices(nodes)
+    _, value, slope, w = _quadrature_matrices(nodes)
     if pts is None:  # (``pts``: the flank there, already evaluated)
-        pts = _flank_fn(program)(-(0.5 * (s0 + s1) + 0.5 * (s1 - s0) * x))
+        pts = _flank_nodes(program, s0, s1, nodes)
     px, py = value @ pts[:, 0], value @ pts[:, 1]
     dx, dy = slope @ pts[:, 0], slope @ pts[:, 1]
     form = (px * dy - py * dx) * w  # x dy - y dx, in the variable u (its scale cancels)
@@ -449,9 +462,8 @@ def _quadrature_matrices(nodes: int) -> tuple[NDArray[np.float64], ...]:
     Gauss-Legendre weights."""
     from numpy.polynomial import chebyshev as cheb
 
-    x = np.cos(np.pi * (np.arange(nodes) + 0.5) / nodes)
+    x, to_coeffs = _chebyshev(nodes)
     u, w = np.polynomial.legendre.leggauss(nodes)
-    to_coeffs = np.linalg.inv(cheb.chebvander(x, nodes - 1))
     value = cheb.chebvander(u, nodes - 1) @ to_coeffs
     der = np.stack([cheb.chebder(np.eye(nodes)[k]) for k in range(nodes)])  # (n, n-1)
     slope = cheb.chebvander(u, nodes - 2) @ der.T @ to_coeffs
@@ -477,8 +489,7 @@ def wheel_integrals(design: GenevaDesign, program: MotionProgram,
     """
     pitch = _pitch(design, program, prm, 0.0)  # the flank at TOPOLOGY_POINTS
     tol = max(prm.chord_tolerance_mm, TOPOLOGY_ARC_TOLERANCE_MM)  # arcs, for the topology
-    chain = LineString(np.concatenate([(it.array if isinstance(it, Polyline)
-                                        else it.points(tol))[:-1] for it in pitch.unit]
+    chain = LineString(np.concatenate([it.points(tol)[:-1] for it in pitch.unit]
                                       + [[pitch.unit[-1].end]]))
     if not chain.is_simple:  # the rest of the outline repeats it within its own pitch
         pitch = _pitch(design, program, prm)  # at the drawing's tolerance before giving up
