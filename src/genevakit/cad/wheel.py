@@ -416,7 +416,7 @@ def _chebyshev(nodes: int) -> tuple[NDArray[np.float64], ...]:
     from numpy.polynomial import chebyshev as cheb
 
     x = np.cos(np.pi * (np.arange(nodes) + 0.5) / nodes)
-    return x, np.linalg.inv(cheb.chebvander(x, nodes - 1))
+    return x, np.asarray(np.linalg.inv(cheb.chebvander(x, nodes - 1)), dtype=np.float64)
 
 
 @functools.lru_cache(maxsize=4)
