@@ -156,3 +156,33 @@ def test_the_far_side_bound_leaves_the_motion_unchanged(monkeypatch):
         monkeypatch.setattr(problem, "FAR_SIDE_BOUND", True)
         assert np.array_equal(fast.t, exact.t) and np.array_equal(fast.beta, exact.beta)
         assert fast.metrics.table2() == exact.metrics.table2()
+
+
+@pytest.mark.parametrize("gap", [None, 0.0])
+@settings(deadline=None)
+@given(frac=st.floats(-1.02, 1.02), offset=st.floats(-2e-3, 2e-3), side=st.sampled_from([1, -1]))
+def test_the_crank_angle_start_is_the_radial_guess(gap, frac, offset, side):
+    # the dynamics starts the foot-point solve at the crank angle's entry image -|alpha|
+    # (flank_offset_from) instead of flank_offset's radial guess acos(...): the wheel's
+    # rotation keeps |P| = rho(alpha), so the two starts agree to round-off and so do the
+    # penetrations (the same Newton iterates from the same point)
+    from genevakit.dynamics.slot import flank_offset, flank_offset_from, mouth_corner
+
+    design = STANDARD if gap is None else STANDARD.replace(entry_gap_mm=gap)
+    program = make_program(design, "combined")
+    d = design
+    alpha = frac * d.alpha0
+    beta = float(program.derivatives(np.array([alpha]))[0, 0]) + offset
+    pf = np.array([d.a - d.b * math.cos(alpha), d.b * math.sin(alpha)])
+    px = pf[0] * math.cos(beta) + pf[1] * math.sin(beta)
+    py = side * (-pf[0] * math.sin(beta) + pf[1] * math.cos(beta))
+    rho_p = math.sqrt(d.a**2 + d.b**2 - 2 * d.a * d.b * math.cos(d.alpha_p))
+    rho_e = math.sqrt(d.a**2 + d.b**2 - 2 * d.a * d.b * math.cos(d.alpha0))
+    args = (d.a, d.b, d.alpha0, d.alpha_p, rho_p, rho_e, True, program.path_table,
+            program.compensated, program.shift_table, mouth_corner(program), 0)
+    radial = flank_offset(px, py, *args)
+    start = -abs(alpha)
+    crank = flank_offset_from(px, py, start, math.sin(start), math.cos(alpha), *args)
+    assert crank[3] == radial[3]
+    assert crank[0] == pytest.approx(radial[0], abs=1e-15)
+    assert crank[1:3] == pytest.approx(radial[1:3], abs=1e-12)

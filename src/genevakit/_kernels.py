@@ -62,6 +62,7 @@ EXPORTS: dict[str, dict[str, tuple[str, ...]]] = {
         "law_derivatives": (A2, A1),
         "path_point": (F, F, F, F, B, A2),
         "path_point3": (F, F, F, F, B, A2),
+        "path_point3_sc": (F, F, F, F, F, F, B, A2),
         "path_points": (A1, F, F, F, B, A2),
         "lateral_minimum": (F, F, F, F, F, A2),
         "shifted_point": (F, F, F, F, F, F, F, F, F, F, F, F),
@@ -84,6 +85,7 @@ EXPORTS: dict[str, dict[str, tuple[str, ...]]] = {
     },
     "genevakit.dynamics.slot": {
         "flank_offset": (F, F, F, F, F, F, F, F, B, A2, B, A2, A1, I),
+        "flank_offset_from": (F, F, F, F, F, F, F, F, F, F, F, B, A2, B, A2, A1, I),
         "contact_angles": (A1, A1, F, F, F, F, F, F, F, B, A2, B, A2, A1, F),
     },
     "genevakit.dynamics.model": {

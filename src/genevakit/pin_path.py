@@ -152,6 +152,19 @@ def path_point3(alpha: float, a: float, b: float, alpha_p: float, curved: bool,
     r"""Pin centre C and its first three alpha-derivatives in the wheel frame at crank angle
     alpha: (x, y, x', y', x'', y'', x''', y'''). [m, m/rad, m/rad^2, m/rad^3]
 
+    :func:`path_point3_sc` with the sine and cosine of alpha computed here.
+    """
+    return path_point3_sc(alpha, math.sin(alpha), math.cos(alpha), a, b, alpha_p, curved,
+                          table)
+
+
+@njit(cache=True)
+def path_point3_sc(alpha: float, s: float, c: float, a: float, b: float, alpha_p: float,
+                   curved: bool, table: np.ndarray) -> tuple[float, float, float, float, float,
+                                                             float, float, float]:
+    r""":func:`path_point3` given s = sin(alpha) and c = cos(alpha) (the dynamics knows them
+    for the crank angle at which it starts the foot-point solve).
+
     On the curved section eq. (15) is evaluated as the kinematic inversion it describes: the
     pin's fixed-frame position :math:`P = (a - b\cos\alpha, b\sin\alpha)` rotated by
     :math:`-\beta`, :math:`C = R(-\beta) P`, whose polar angle is :math:`\varphi - \beta`
@@ -168,8 +181,6 @@ def path_point3(alpha: float, a: float, b: float, alpha_p: float, curved: bool,
     :math:`C = (\rho, 0)` with :math:`\rho\rho'' = ab\cos\alpha - \rho'^2` and
     :math:`\rho\rho^{(3)} = -ab\sin\alpha - 3\rho'\rho''`.
     """
-    s = math.sin(alpha)
-    c = math.cos(alpha)
     if not (curved and abs(alpha) > alpha_p):
         r0 = math.sqrt(a * a + b * b - 2.0 * a * b * c)  # (15), psi = 0
         r1 = a * b * s / r0

@@ -75,8 +75,12 @@ def elastic_force(delta: float, stiffness: float, exponent: float) -> float:
 
 @njit(cache=True)
 def elastic_energy(delta: float, stiffness: float, exponent: float) -> float:
-    """Potential of the elastic part, K d^(n+1) / (n + 1). [J]"""
-    return stiffness * delta ** (exponent + 1.0) / (exponent + 1.0) if delta > 0.0 else 0.0
+    """Potential of the elastic part, K d^(n+1) / (n + 1). [J]
+
+    Written K d^n d / (n + 1): inlined into the equation of motion beside the force's
+    K d^n, the power is computed once (LLVM merges the identical calls).
+    """
+    return stiffness * delta**exponent * delta / (exponent + 1.0) if delta > 0.0 else 0.0
 
 
 @njit(cache=True)

@@ -41,7 +41,7 @@ import numpy as np
 from .._kernels import njit  # the AOT module or numba's JIT: see _kernels
 from .contact import elastic_energy, elastic_force, normal_force, step
 from .friction import friction_coefficient
-from .slot import BOUND, INSIDE, MOUTH_TOLERANCE, OUTSIDE, _corner, flank_offset
+from .slot import BOUND, INSIDE, MOUTH_TOLERANCE, OUTSIDE, _corner, flank_offset_from
 
 # --- layout of the parameter vector p -----------------------------------------------------
 P_A, P_B, P_R, P_E, P_ALPHA0, P_ALPHAP, P_OMEGA1, P_J = 0, 1, 2, 3, 4, 5, 6, 7
@@ -148,9 +148,12 @@ def rhs(t: float, y: np.ndarray, v0: float, p: np.ndarray, table: np.ndarray,
             shifted = p[P_SHIFT + 1] > p[P_SHIFT]  # a compensated entry (else never read)
             shift = p[P_SHIFT:P_SHIFT + SHIFT_WIDTH].reshape((1, SHIFT_WIDTH)) if shifted \
                 else table
-            sk, nkx, nky, stk = flank_offset(px, yk, a, b, p[P_ALPHA0], p[P_ALPHAP],
-                                             p[P_RHOP], p[P_RHOE], curved, table, shifted,
-                                             shift, p, P_CORNER)
+            # the solve starts at the crank angle's entry image -|alpha|, where |P| = rho
+            # (slot.flank_offset_from), with its sine and cosine from above
+            sk, nkx, nky, stk = flank_offset_from(px, yk, -abs(alpha), -abs(sa), ca, a, b,
+                                                  p[P_ALPHA0], p[P_ALPHAP], p[P_RHOP],
+                                                  p[P_RHOE], curved, table, shifted, shift,
+                                                  p, P_CORNER)
         nky = mirror * nky
         dk = FAR if stk == OUTSIDE else sk - half_e
         rk = vx * nkx + vy * nky

@@ -42,7 +42,7 @@ import math
 import numpy as np
 
 from .._kernels import njit  # the AOT module or numba's JIT: see _kernels
-from ..pin_path import law_derivative, path_point3, shifted_point
+from ..pin_path import law_derivative, path_point3_sc, shifted_point
 from ..program import MotionProgram
 
 #: Newton iterations of the foot-point solve. From the radial guess it takes one path
@@ -99,30 +99,61 @@ def flank_offset(px: float, py: float, a: float, b: float, alpha0: float, alpha_
     is compensated, ``shift`` the flank shift h (a law table; not read otherwise);
     ``corner[at:at + 4]``: [switch, M_x, M_y, r + e/2] of the +y flank's mouth corner. Beyond
     the mouth the corner's distance (see the module), or status OUTSIDE with the corner
-    switched off.
+    switched off. The foot-point solve starts at the radial guess, the entry angle with
+    rho(alpha) = |P|: :func:`flank_offset_from` that angle.
+    """
+    al = sa = 0.0
+    ca = 1.0
+    if curved and px > rho_p:  # (else not read)
+        rp = math.sqrt(px * px + py * py)
+        cg = (a * a + b * b - rp * rp) / (2.0 * a * b)
+        al = -math.acos(min(1.0, max(-1.0, cg)))
+        sa = math.sin(al)
+        ca = math.cos(al)
+    # one call site: see the Newton loop there
+    return flank_offset_from(px, py, al, sa, ca, a, b, alpha0, alpha_p, rho_p, rho_e, curved,
+                             table, shifted, shift, corner, at)
+
+
+@njit(cache=True)
+def flank_offset_from(px: float, py: float, start: float, s_start: float, c_start: float,
+                      a: float, b: float, alpha0: float, alpha_p: float, rho_p: float,
+                      rho_e: float, curved: bool, table: np.ndarray, shifted: bool,
+                      shift: np.ndarray, corner: np.ndarray,
+                      at: int) -> tuple[float, float, float, int]:
+    """:func:`flank_offset` with the foot-point solve started at the entry-section crank
+    angle ``start`` [rad], given its sine and cosine (read only on the curved section).
+
+    The dynamics starts at -|alpha| of the pin's crank angle alpha: the pin centre is then at
+    |P| = rho(alpha) (the wheel's rotation keeps the distance from its centre), which is the
+    radial guess of :func:`flank_offset` without its inverse cosine, and the path's first
+    evaluation reuses the sine and cosine the dynamics has already computed. A start outside
+    [-alpha0 - (alpha0 - alpha_p) / 2, -alpha_p] is moved to the nearer end.
     """
     if not curved or px <= rho_p:
         # straight section psi = 0, continued beyond the bottom: C = (x, 0), n = (0, 1)
         if px > rho_e * (1.0 + MOUTH_TOLERANCE):
             return _corner(px, py, corner, at)
         return py, 0.0, 1.0, INSIDE
-    # radial first guess: rho(alpha) = |P|, alpha in [-alpha0, -alpha_p]
-    rp = math.sqrt(px * px + py * py)
-    cg = (a * a + b * b - rp * rp) / (2.0 * a * b)
-    cg = min(1.0, max(-1.0, cg))
-    al = -math.acos(cg)
+    al = start
+    sa = s_start
+    ca = c_start
     lo = -alpha0 - 0.5 * (alpha0 - alpha_p)
-    if al < lo:
-        al = lo
-    if al > -alpha_p:
-        al = -alpha_p
+    if al < lo or al > -alpha_p:
+        al = lo if al < lo else -alpha_p
+        sa = math.sin(al)
+        ca = math.cos(al)
     x = y = x1 = y1 = 0.0
     foot = al
-    # one path_point3 call site (the kernel is inlined wherever it is called: a second site
-    # would double the compile time of every caller); the extra pass evaluates the point of
-    # the last update when Newton has not stopped by itself
+    # one path_point3_sc call site (the kernel is inlined wherever it is called: a second
+    # site would double the compile time of every caller); the extra pass evaluates the
+    # point of the last update when Newton has not stopped by itself
     for it in range(NEWTON_ITERATIONS + 1):
-        x, y, x1, y1, x2, y2, x3, y3 = path_point3(al, a, b, alpha_p, curved, table)
+        if it > 0:
+            sa = math.sin(al)
+            ca = math.cos(al)
+        x, y, x1, y1, x2, y2, x3, y3 = path_point3_sc(al, sa, ca, a, b, alpha_p, curved,
+                                                      table)
         if shifted and al < -alpha_p:
             h, h1, h2, h3, _ = law_derivative(shift, al)
             x, y, x1, y1, x2, y2, x3, y3 = shifted_point(x, y, x1, y1, x2, y2, x3, y3, h, h1,
