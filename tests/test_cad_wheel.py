@@ -302,7 +302,9 @@ def test_nearest_point_of_the_flank_against_a_bounded_minimisation(changes) -> N
         ref = minimize_scalar(dist, bounds=(s0, s1), method="bounded",
                               options={"xatol": 1e-12})
         want = min(ref.fun, dist(s0), dist(s1))
-        assert got >= want - 1e-12  # a distance to points of the curve: never below the true one
+        # a distance to points of the curve: never below the true one (to the reference's
+        # own precision, ~1e-11 mm where the minimum is sharp, a point 0.01 mm away)
+        assert got >= want - 1e-10
         if want >= 1.0:  # its domain: a point a wall thickness or more from the flank
             assert got == pytest.approx(want, abs=1e-9)
         x = _quadrature_matrices(FLANK_NODES)[0]

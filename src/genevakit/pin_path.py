@@ -270,6 +270,27 @@ def flank_path_points(alpha: np.ndarray, a: float, b: float, alpha_p: float, cur
 
 
 @njit(cache=True)
+def flank_point_xy(al: float, a: float, b: float, alpha_p: float, curved: bool,
+                   table: np.ndarray, shifted: bool, shift: np.ndarray,
+                   distance: float) -> tuple[float, float]:
+    """One point of :func:`flank_points_xy`, at crank angle al <= 0. [m]"""
+    x, y, x1, y1, x2, y2, x3, y3 = path_point3(al, a, b, alpha_p, curved, table)
+    if shifted and curved and al < -alpha_p:
+        h, h1, h2, h3, _ = law_derivative(shift, al)
+        x, y, x1, y1, _, _, _, _ = shifted_point(x, y, x1, y1, x2, y2, x3, y3, h, h1, h2, h3)
+    n1 = math.hypot(x1, y1)
+    if n1 <= 1e-12 * math.hypot(x, y):  # flat: the tangent's limit
+        side = -1.0 if al <= 0.0 else 1.0
+        n2 = math.hypot(x2, y2)
+        tx = side * x2 / n2
+        ty = side * y2 / n2
+    else:
+        tx = x1 / n1
+        ty = y1 / n1
+    return x + distance * ty, y - distance * tx
+
+
+@njit(cache=True)
 def flank_points_xy(alpha: np.ndarray, a: float, b: float, alpha_p: float, curved: bool,
                     table: np.ndarray, shifted: bool, shift: np.ndarray,
                     distance: float) -> np.ndarray:
@@ -284,24 +305,75 @@ def flank_points_xy(alpha: np.ndarray, a: float, b: float, alpha_p: float, curve
     n = alpha.shape[0]
     out = np.empty((2, n))
     for i in range(n):
-        al = alpha[i]
-        x, y, x1, y1, x2, y2, x3, y3 = path_point3(al, a, b, alpha_p, curved, table)
-        if shifted and curved and al < -alpha_p:
-            h, h1, h2, h3, _ = law_derivative(shift, al)
-            x, y, x1, y1, _, _, _, _ = shifted_point(x, y, x1, y1, x2, y2, x3, y3, h, h1, h2,
-                                                     h3)
-        n1 = math.hypot(x1, y1)
-        if n1 <= 1e-12 * math.hypot(x, y):  # flat: the tangent's limit
-            side = -1.0 if al <= 0.0 else 1.0
-            n2 = math.hypot(x2, y2)
-            tx = side * x2 / n2
-            ty = side * y2 / n2
-        else:
-            tx = x1 / n1
-            ty = y1 / n1
-        out[0, i] = x + distance * ty
-        out[1, i] = y - distance * tx
+        out[0, i], out[1, i] = flank_point_xy(alpha[i], a, b, alpha_p, curved, table, shifted,
+                                              shift, distance)
     return out
+
+
+#: Golden-section iterations of :func:`nearest_flank_distance` (the bracket, two grid
+#: intervals, shrinks by 0.618^60 ~ 3e-13).
+NEAREST_ITERATIONS = 60
+
+
+@njit(cache=True)
+def nearest_flank_distance(s0: float, s1: float, qx: float, qy: float, a: float, b: float,
+                           alpha_p: float, curved: bool, table: np.ndarray, shifted: bool,
+                           shift: np.ndarray, distance: float, n: int) -> float:
+    """Smallest distance from the point Q to the flank of :func:`flank_points_xy` at crank
+    angles alpha = -s, s in [s0, s1]. [m]
+
+    The exact flank at n evenly spaced s, then golden-section search on the two intervals
+    around the nearest of them (the distance is smooth and, this close to its minimum,
+    unimodal; the search ends at 3e-13 of the bracket, where the distance is stationary to
+    its square); the result is the smallest of every point evaluated, both ends included (a
+    minimum at an end may be flat to third order). Exact for a point that is not nearer
+    the flank than the grid's spacing resolves; else an upper bound.
+    """
+    ds = (s1 - s0) / (n - 1.0)
+    best = np.inf
+    kb = 0
+    lo = hi = x1 = x2 = f1 = f2 = 0.0
+    new_x1 = True
+    # the grid (it < n), the two golden points, the golden iterations: one loop with one
+    # flank_point_xy call site (inlined wherever it is called)
+    for it in range(n + 2 + NEAREST_ITERATIONS):
+        if it < n:
+            sv = s0 + it * ds if it < n - 1 else s1
+        elif it == n:
+            lo = s0 + max(kb - 1, 0) * ds
+            hi = min(s0 + (kb + 1) * ds, s1)
+            x1 = hi - 0.6180339887498949 * (hi - lo)
+            x2 = lo + 0.6180339887498949 * (hi - lo)
+            sv = x1
+        elif it == n + 1:
+            sv = x2
+        elif f1 <= f2:
+            hi = x2
+            x2 = x1
+            f2 = f1
+            x1 = hi - 0.6180339887498949 * (hi - lo)
+            sv = x1
+            new_x1 = True
+        else:
+            lo = x1
+            x1 = x2
+            f1 = f2
+            x2 = lo + 0.6180339887498949 * (hi - lo)
+            sv = x2
+            new_x1 = False
+        fx, fy = flank_point_xy(-sv, a, b, alpha_p, curved, table, shifted, shift, distance)
+        dist = math.hypot(fx - qx, fy - qy)
+        if it < n:
+            if dist < best:
+                best = dist
+                kb = it
+            continue
+        best = min(best, dist)
+        if it == n or (it > n + 1 and new_x1):
+            f1 = dist
+        else:
+            f2 = dist
+    return best
 
 
 @njit(cache=True)

@@ -35,6 +35,7 @@ from shapely.geometry import LineString
 from ..contour import flank_points, pin_path
 from ..design import GenevaDesign
 from ..errors import ParameterError
+from ..pin_path import nearest_flank_distance
 from ..program import MotionProgram
 from ..units import MM_PER_M
 from .geometry import (
@@ -360,46 +361,22 @@ def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters
 
 def _nearest_on_flank(program: MotionProgram, s0: float, s1: float,
                       point: NDArray[np.float64]) -> tuple[float, NDArray[np.float64]]:
-    """Smallest distance from ``point`` to the exact curved flank fn(-s), s in [s0, s1], and
-    the flank at the FLANK_NODES Chebyshev points of [s0, s1] it was found from (reused by
-    :func:`_flank_invariants`). The nearest of 65 points of the flank's Chebyshev interpolant
-    (spectrally accurate on a polynomial law), 17 points of the exact curve in its bracket,
-    the vertex of the parabola through the best three, again through three points 16 times
-    closer, and the exact curve at the last vertex and at both ends (the distance is smooth
-    and stationary at an interior minimum; at an end it may be flat to third order, as it is
-    for the locking arc's centre in the paper's example): exact to ~1e-10 mm for a point 1 mm
-    or more from the flank (the locking arc's centre is a wall thickness away); nearer, where
-    the distance has a sharp minimum, an upper bound. [mm]"""
-    fn = _flank_fn(program)
-    mid, half = 0.5 * (s0 + s1), 0.5 * (s1 - s0)
-    pts = _flank_nodes(program, s0, s1, FLANK_NODES)
-    grid, to_grid = _interpolant_grid(FLANK_NODES)
-    dist = np.hypot(*(to_grid @ pts - point).T)
-    # the bracket of the best grid point on the exact curve (17 points), then twice the vertex
-    # of the parabola through the best three, the second time through three points 16 times
-    # closer; finally the exact curve at the last vertex and at both ends
-    k = int(np.argmin(dist))
-    lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, grid.size - 1)]
-    us = np.linspace(lo, hi, 17)
-    d = np.hypot(*(fn(-(mid + half * us)) - point).T)
-    best = float(d.min())
-    j = min(max(int(np.argmin(d)), 1), us.size - 2)
-    u, h = us[j], us[1] - us[0]
-    d0, d1, d2 = d[j - 1], d[j], d[j + 1]
-    for level in range(2):
-        curv = d0 - 2.0 * d1 + d2
-        if curv > 0.0:
-            u = u + max(-1.0, min(1.0, 0.5 * (d0 - d2) / curv)) * h
-        u = min(max(u, -1.0), 1.0)
-        if level == 0:
-            h /= 16.0
-            su = mid + half * np.clip(u + np.array([-h, 0.0, h]), -1.0, 1.0)
-        else:  # the last vertex, and both ends (a minimum there may be flat)
-            su = np.array([mid + half * u, s0, s1])
-        d = np.hypot(*(fn(-su) - point).T)
-        best = min(best, float(d.min()))
-        d0, d1, d2 = d
-    return best, pts
+    """Smallest distance from ``point`` to the exact curved flank fn(-s), s in [s0, s1]
+    (:func:`genevakit.pin_path.nearest_flank_distance`: NEAREST_GRID points, golden
+    sections to round-off on the bracket of the nearest, both ends), and the flank at the
+    FLANK_NODES Chebyshev points of [s0, s1] (for :func:`_flank_invariants`). Exact for a
+    point 1 mm or more from the flank (the locking arc's centre is a wall thickness away);
+    nearer, where the distance has a sharp minimum, an upper bound. [mm]"""
+    d = program.design
+    dist = nearest_flank_distance(s0, s1, float(point[0]) / MM_PER_M,
+                                  float(point[1]) / MM_PER_M, d.a, d.b, d.alpha_p,
+                                  program.curved, program.path_table, program.compensated,
+                                  program.shift_table, d.r + 0.5 * d.e, NEAREST_GRID)
+    return dist * MM_PER_M, _flank_nodes(program, s0, s1, FLANK_NODES)
+
+
+#: Evenly spaced points of the exact flank on which its nearest point is bracketed.
+NEAREST_GRID = 65
 
 
 def _flank_nodes(program: MotionProgram, s0: float, s1: float,
@@ -417,16 +394,6 @@ def _chebyshev(nodes: int) -> tuple[NDArray[np.float64], ...]:
 
     x = np.cos(np.pi * (np.arange(nodes) + 0.5) / nodes)
     return x, np.asarray(np.linalg.inv(cheb.chebvander(x, nodes - 1)), dtype=np.float64)
-
-
-@functools.lru_cache(maxsize=4)
-def _interpolant_grid(nodes: int, n: int = 65) -> tuple[NDArray[np.float64], ...]:
-    """n evenly spaced points of [-1, 1] and the matrix that takes samples at the Chebyshev
-    points (:func:`_chebyshev`) to the interpolant's values there."""
-    from numpy.polynomial import chebyshev as cheb
-
-    grid = np.linspace(-1.0, 1.0, n)
-    return grid, cheb.chebvander(grid, nodes - 1) @ _chebyshev(nodes)[1]
 
 
 #: Chebyshev points of the exact flank integrals (:func:`_flank_invariants`); the tests show
