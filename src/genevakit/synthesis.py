@@ -260,6 +260,25 @@ def _residuals(law_coeffs: NDArray[np.float64], design: GenevaDesign, entry_orde
                  for i, (where, k, _, target) in enumerate(targets))
 
 
+@functools.lru_cache(maxsize=32)
+def _boundary_system(m: int, q: int) -> tuple[NDArray[np.float64], NDArray[np.float64], float]:
+    """The boundary conditions' matrix of :func:`synthesize` for the orders (m, q),
+    row-equilibrated, its row scales and its condition number: the design enters through the
+    right-hand side only, so these are the same for every design (read-only arrays).
+
+    Row j: d^j/du^j sum_k D_k u^k at u = 1 (== L^j beta^(j)(-alpha_p), + beta0 for j = 0),
+    k = m + 1 .. m + q + 1.
+    """
+    powers = range(m + 1, m + q + 2)
+    mat = np.array([[factorial(k) / factorial(k - j) if k >= j else 0.0 for k in powers]
+                    for j in range(q + 1)])
+    scale = np.abs(mat).max(axis=1)  # row equilibration: cond ~ 6e3 for the paper's case
+    mat /= scale[:, None]
+    mat.setflags(write=False)
+    scale.setflags(write=False)
+    return mat, scale, float(np.linalg.cond(mat))
+
+
 def synthesize(design: GenevaDesign, entry_order: int = 2,
                junction_order: int = 4) -> PolynomialLaw:
     """Solve the curved-section polynomial of a combined contour.
@@ -284,16 +303,11 @@ def synthesize(design: GenevaDesign, entry_order: int = 2,
     length = design.alpha0 - design.alpha_p  # L
     powers = np.arange(m + 1, m + q + 2)  # k of the unknown D_k
     cl = classic.beta_derivatives(-design.alpha_p, design.lam, q)
-    # Row j: d^j/du^j sum_k D_k u^k at u = 1  ==  L^j * beta^(j)(-alpha_p) (+ beta0 for j = 0).
-    mat = np.empty((n_unknown, n_unknown))
+    mat, scale, cond = _boundary_system(m, q)
     rhs = np.empty(n_unknown)
     for j in range(n_unknown):
-        mat[j] = [factorial(k) / factorial(k - j) if k >= j else 0.0 for k in map(int, powers)]
         rhs[j] = length**j * cl[j] + (design.beta0 if j == 0 else 0.0)
-    scale = np.abs(mat).max(axis=1)  # row equilibration: cond ~ 6e3 for the paper's case
-    mat /= scale[:, None]
     rhs /= scale
-    cond = float(np.linalg.cond(mat))
     try:
         d = np.linalg.solve(mat, rhs)
     except np.linalg.LinAlgError as exc:  # pragma: no cover - the matrix is never singular

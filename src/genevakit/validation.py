@@ -27,7 +27,9 @@ def number(name: str, value: Any, *, positive: bool = False, nonneg: bool = Fals
     if value is None and optional:
         return None
     tail = " or omitted" if optional else ""
-    if isinstance(value, bool) or not isinstance(value, Real):
+    kind = type(value)
+    if kind is not float and kind is not int and (  # (the common case without the ABC check)
+            isinstance(value, bool) or not isinstance(value, Real)):
         raise error(name, value, "a number" + tail)
     v = float(value)
     if not math.isfinite(v):
