@@ -129,3 +129,40 @@ def test_onsets_with_a_clearance_crossed_within_one_step():
         assert mt.flank_switch_deg == pytest.approx(ref.flank_switch_deg, abs=1e-3)
         for name in ("entry_impact_speed_m_s", "reversal_impact_speed_m_s"):
             assert getattr(mt, name) == pytest.approx(getattr(ref, name), rel=1e-3), name
+
+
+@pytest.mark.parametrize("kind", ["classic", "combined"])
+def test_the_step_search_finds_the_largest_value_of_a_fine_grid(kind):
+    # dense.step_extreme (a grid of 5, then parabolas, or one probe at an end) against the
+    # model on 2001 instants of the same (part of a) step: never below the fine grid's
+    # largest value and never above the largest value that exists; every channel the
+    # metrics search, both signs, whole steps and parts of steps, at a loose tolerance where
+    # peaks fall between steps
+    res = simulate(PAPER, kind, DynamicsParameters(tolerance=1e-3), warn=False)
+    dense = res.dense
+    assert dense is not None
+    rng = np.random.default_rng(11)
+    # the steps on either side of every sampled peak of eps2 (the vibration's and the
+    # impacts': peaks inside steps), and steps at random
+    e = res.eps2
+    peaks = np.flatnonzero((np.abs(e[1:-1]) >= np.abs(e[:-2])) & (np.abs(e[1:-1]) >= np.abs(e[2:])))
+    peaks = peaks[:: max(1, peaks.size // 20)] + 1
+    steps = np.concatenate([peaks, peaks + 1, rng.integers(1, res.t.size, 15)])
+    interior = 0
+    for k in steps.tolist():
+        t0, t1 = res.t[k - 1], res.t[k]
+        for channel, sign in ((m.D_EPS, 1.0), (m.D_EPS, -1.0), (m.D_FN, 1.0),
+                              (m.D_DELTA, 1.0)):
+            lo, hi = sorted(rng.uniform(0.0, 1.0, 2)) if rng.random() < 0.4 else (0.0, 1.0)
+            a, b = t0 + lo * (t1 - t0), t0 + hi * (t1 - t0)
+            time, value = dense.step_extreme(k, channel, sign, a, b)
+            fine = sign * dense.channel(np.linspace(a, b, 2001), channel)
+            scale = max(float(np.abs(fine).max()), 1e-300)
+            assert sign * value >= fine.max() - 1e-9 * scale
+            assert a - 1e-12 <= time <= b + 1e-12
+            # and the value is the channel's own at the instant returned (to the round-off
+            # of the time's round trip through theta, on a steep impact pulse)
+            assert value == pytest.approx(dense.channel(np.array([time]), channel)[0],
+                                          rel=1e-9, abs=1e-12 * scale)
+            interior += int(a < time - 1e-6 * (b - a) and time < b - 1e-6 * (b - a))
+    assert interior > 10  # the parabolas were exercised, not only the ends

@@ -159,7 +159,7 @@ def braking_flank_penetration_m(res: DynamicsResult,
     At every solver step from the dense output, and between steps in every step that ends
     within reach of the flank: within half the clearance, or within twice the distance the
     gap's rate at its ends would cover in the step. There the maximum is searched on the
-    equation of motion (grid and golden section, :meth:`.dense.DenseOutput.step_extreme`).
+    equation of motion (grid and parabolas, :meth:`.dense.DenseOutput.step_extreme`).
     A sampled contact on that flank counts as well.
     """
     dense = res.dense

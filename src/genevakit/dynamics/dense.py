@@ -42,8 +42,17 @@ SCREEN_POINTS = 9
 SCREEN_SLACK = 0.5
 #: Points per step of the refinement's first pass (ends included).
 REFINE_POINTS = 5
-#: Golden-section iterations of the refinement (bracket 1/2 step -> 0.618^n / 2).
-GOLDEN_ITERATIONS = 10
+#: Evaluations of the parabolic refinement around the best grid point, at most, and its
+#: tolerance on theta (a fraction of the interval: the value is then off by ~|f''| (1e-7 h)^2
+#: / 2, nothing). Successive parabolas converge superlinearly on a smooth peak, in three or
+#: four evaluations; a vertex that gains less than a third of the bracket twice running is
+#: replaced by the bracket's golden section point.
+PARABOLA_ITERATIONS = 16
+PARABOLA_TOLERANCE = 1e-7
+#: Where the best grid point is an end of the interval, the quantity there is compared with
+#: this fraction of the grid's spacing inside: no larger, it falls away from the end, the
+#: end is the extreme (the quantity is smooth within the step); larger, a peak lies inside.
+END_PROBE = 1e-3
 _GOLD = 0.6180339887498949
 #: Iterations of the Illinois root search of a crossing (regula falsi that halves the value
 #: kept at one end when that end is kept twice; superlinear, ~6-10 evaluations to 1e-12).
@@ -84,59 +93,80 @@ def step_extreme(t: np.ndarray, y: np.ndarray, c: np.ndarray, v0: np.ndarray, p:
                  th1: float) -> tuple[float, float]:
     """(time, value) of the largest ``sign * channel`` over theta in [th0, th1] of step k.
 
-    A grid of REFINE_POINTS instants, then golden-section search on the bracket around the
-    best grid point (contact onsets are steps' ends, so the quantity is smooth
-    within a step, but for the kink where a contact ends, which is not a peak).
+    A grid of REFINE_POINTS instants, then successive parabolas on a bracket of the best
+    grid point: its neighbours when it is interior; when it is an end, one probe END_PROBE
+    of the spacing inside tells whether the quantity falls away from the end (then the end
+    is the extreme) or a peak lies inside (bracketed by the end, the probe and the next grid
+    point). Contact onsets are steps' ends, so the quantity is smooth within a step, but for
+    the kink where a contact ends, which is not a peak. The result is the best of every point
+    evaluated, never below the grid's.
     """
     ys = np.zeros(m.N_STATE)
     dy = np.empty(m.N_STATE)
     diag = np.empty(m.N_DIAG)
     n = REFINE_POINTS
+    grid = np.empty(n)
     dth = (th1 - th0) / (n - 1.0)
     best = -np.inf
+    theta = th0
     jb = 0
-    theta = lo = hi = x1 = x2 = f1 = f2 = 0.0
-    new_x1 = False
-    # the grid (it < n), the two golden points (n, n + 1), the golden iterations: one loop
-    # with one _channel call site (the model is inlined at every call site)
-    for it in range(n + 2 + GOLDEN_ITERATIONS):
+    # the bracket xa < xb < xc of the parabolas, fb the largest
+    xa = xb = xc = fa = fb = fc = 0.0
+    probe = False
+    slow = 0
+    # the grid (it < n), then the refinement: one loop with one _channel call site (the
+    # model is inlined at every call site)
+    for it in range(n + 1 + PARABOLA_ITERATIONS):
         if it < n:
             x = th0 + it * dth
-        elif it == n:  # golden-section search on the bracket around the best grid point
-            theta = th0 + jb * dth
-            lo = max(th0, theta - dth)
-            hi = min(th1, theta + dth)
-            x1 = hi - _GOLD * (hi - lo)
-            x2 = lo + _GOLD * (hi - lo)
-            x = x1
-        elif it == n + 1:
-            x = x2
-        elif f1 >= f2:
-            hi = x2
-            x2 = x1
-            f2 = f1
-            x1 = hi - _GOLD * (hi - lo)
-            x = x1
-            new_x1 = True
+        elif it == n and not 0 < jb < n - 1:  # an end: the probe inside
+            probe = True
+            x = th0 + END_PROBE * dth if jb == 0 else th1 - END_PROBE * dth
         else:
-            lo = x1
-            x1 = x2
-            f1 = f2
-            x2 = lo + _GOLD * (hi - lo)
-            x = x2
-            new_x1 = False
+            if it == n:  # an interior maximum: its neighbours bracket it
+                xa, xb, xc = th0 + (jb - 1) * dth, th0 + jb * dth, th0 + (jb + 1) * dth
+                fa, fb, fc = grid[jb - 1], grid[jb], grid[jb + 1]
+            # the vertex of the parabola through the bracket (concave: fb is the largest)
+            da = xb - xa
+            dc = xb - xc
+            den = da * (fb - fc) - dc * (fb - fa)
+            u = xb - 0.5 * (da * da * (fb - fc) - dc * dc * (fb - fa)) / den \
+                if den != 0.0 else xb
+            if slow >= 2 or not xa < u < xc:  # little progress: a golden section
+                u = xb + (1.0 - _GOLD) * ((xc - xb) if xc - xb > xb - xa else (xa - xb))
+                slow = 0
+            if abs(u - xb) <= PARABOLA_TOLERANCE * (th1 - th0):
+                break
+            x = u
         v = sign * _channel(t, y, c, v0, p, table, k, x, channel, ys, dy, diag)
         if it < n:
-            if v > best:
-                best = v
+            grid[it] = v
+            if v >= best:
                 jb = it
-        elif it == n or (it > n + 1 and new_x1):
-            f1 = v
+        elif probe:  # the end's probe
+            probe = False
+            if not v > best:
+                break  # falling away from the end: the end is the extreme
+            if jb == 0:  # a peak inside: bracketed by the end, the probe, the next point
+                xa, xb, xc, fa, fb, fc = th0, x, th0 + dth, grid[0], v, grid[1]
+            else:
+                xa, xb, xc, fa, fb, fc = th1 - dth, x, th1, grid[n - 2], v, grid[n - 1]
         else:
-            f2 = v
-    if max(f1, f2) > best:
-        best = max(f1, f2)
-        theta = x1 if f1 >= f2 else x2
+            width = xc - xa
+            if v >= fb:  # the new best: the bracket closes around it
+                if x > xb:
+                    xa, fa = xb, fb
+                else:
+                    xc, fc = xb, fb
+                xb, fb = x, v
+            elif x > xb:
+                xc, fc = x, v
+            else:
+                xa, fa = x, v
+            slow = slow + 1 if xc - xa > (2.0 / 3.0) * width else 0
+        if v > best:
+            best = v
+            theta = x
     return t[k - 1] + theta * (t[k] - t[k - 1]), sign * best
 
 
