@@ -166,3 +166,20 @@ def test_the_step_search_finds_the_largest_value_of_a_fine_grid(kind):
                                           rel=1e-9, abs=1e-12 * scale)
             interior += int(a < time - 1e-6 * (b - a) and time < b - 1e-6 * (b - a))
     assert interior > 10  # the parabolas were exercised, not only the ends
+
+
+def test_the_screen_grid_is_the_screen_minus_the_interpolated_nominal():
+    # dense.screen_grid against numpy: the screen's points but each step's last, the end,
+    # and np.interp of the nominal acceleration at those times
+    from genevakit.dynamics.dense import screen_grid
+
+    res = simulate(PAPER, "combined", DynamicsParameters(tolerance=1e-4), warn=False)
+    screen = res.dense.accel_screen()
+    tg, dev = screen_grid(res.t, screen, np.ascontiguousarray(res.eps2_nominal))
+    q = screen.shape[1] - 1
+    th = np.linspace(0.0, 1.0, q + 1)[:-1]
+    want_t = np.append((res.t[:-1, None] + th * np.diff(res.t)[:, None]).ravel(), res.t[-1])
+    want = np.append(screen[:, :-1].ravel(), screen[-1, -1]) \
+        - np.interp(want_t, res.t, res.eps2_nominal)
+    assert np.array_equal(tg, want_t)
+    assert np.allclose(dev, want, rtol=0.0, atol=1e-13 * np.abs(want).max())

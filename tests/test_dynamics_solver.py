@@ -154,6 +154,38 @@ def test_events_and_metrics(runs):
     assert abs(n.exit_jump_deg_s2) < 0.2 * abs(c.exit_jump_deg_s2)
 
 
+@pytest.mark.parametrize("tolerance", [1e-3, 1e-6])
+def test_contact_onsets_and_ends_lie_where_the_penetration_crosses_zero(runs, tolerance):
+    # every impact's onset: its flank's penetration is zero there (to the root search's
+    # 1e-12 of the step) and rising, at the reported rate; every end: zero and falling
+    from genevakit.dynamics.metrics import contact_segments
+
+    for kind in KINDS:
+        res = runs[kind] if tolerance == 1e-6 else simulate(
+            STANDARD, kind, DynamicsParameters(tolerance=tolerance), warn=False)
+        dense = res.dense
+        assert dense is not None
+        mt = res.metrics
+        segs = contact_segments(res.flank)
+        assert len(segs) == len(mt.impacts) >= 2
+        for (i, j), imp in zip(segs, mt.impacts, strict=True):
+            ch = m.D_DPOS if imp.flank > 0 else m.D_DNEG
+            rate = m.D_RPOS if imp.flank > 0 else m.D_RNEG
+            # zero to 1e-9 of the largest penetration (a root off by 1 % of the step would
+            # leave ~1e-3 of it)
+            zero = 1e-9 * mt.max_penetration_mm * 1e-3
+            t0, t1 = imp.time_s, imp.time_s + imp.duration_s
+            assert res.t[i - 1] <= t0 <= res.t[i]
+            assert abs(dense.channel(np.array([t0]), ch)[0]) <= zero
+            assert imp.impact_speed_m_s == pytest.approx(
+                dense.channel(np.array([t0]), rate)[0], rel=1e-9)
+            assert imp.impact_speed_m_s > 0.0
+            if j + 1 < len(res.t):  # the contact ends within the next step
+                assert res.t[j] <= t1 <= res.t[j + 1]
+                assert abs(dense.channel(np.array([t1]), ch)[0]) <= zero
+                assert dense.channel(np.array([t1]), rate)[0] < 0.0
+
+
 def test_result_columns(runs):
     res = runs["combined"]
     cols = res.to_columns()

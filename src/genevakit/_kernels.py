@@ -102,7 +102,9 @@ EXPORTS: dict[str, dict[str, tuple[str, ...]]] = {
         "step_extreme": (*_DENSE, I, I, F, F, F),
         "channel_crossing": (*_DENSE, I, I, F, F, F, F, F, B),
         "accel_screen": (A1, A2, A3, I),
+        "screen_grid": (A1, A2, A1),
         "window_extreme": (*_DENSE, A2, S1, S1, F, F, I, B, B),
+        "contact_events": (*_DENSE, A1, A1, A1, A1),
     },
 }
 

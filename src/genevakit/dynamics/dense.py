@@ -256,6 +256,27 @@ def accel_screen(t: np.ndarray, y: np.ndarray, c: np.ndarray, npts: int) -> np.n
     return out
 
 
+@njit(cache=True)
+def screen_grid(t: np.ndarray, screen: np.ndarray, nominal: np.ndarray) -> np.ndarray:
+    """The acceleration screen as one series: row 0 the times of its points (each step's
+    points but its last, then the motion's end), row 1 the screen minus ``nominal`` (the
+    samples' nominal acceleration, linear between them, as np.interp at those times).
+    Shape (2, (n - 1) q + 1) for n samples and a screen of q + 1 points per step."""
+    n = t.shape[0]
+    q = screen.shape[1] - 1
+    out = np.empty((2, (n - 1) * q + 1))
+    for k in range(n - 1):
+        h = t[k + 1] - t[k]
+        dn = nominal[k + 1] - nominal[k]
+        for i in range(q):
+            th = i / q
+            out[0, k * q + i] = t[k] + th * h
+            out[1, k * q + i] = screen[k, i] - (nominal[k] + th * dn)
+    out[0, (n - 1) * q] = t[n - 1]
+    out[1, (n - 1) * q] = screen[n - 2, q] - nominal[n - 1] if n > 1 else 0.0
+    return out
+
+
 @njit(inline="always")
 def _bisect(t: np.ndarray, x: float, right: bool) -> int:
     """np.searchsorted(t, x, side="right" if right else "left") for ascending t (numba's
@@ -348,6 +369,50 @@ def window_extreme(t: np.ndarray, y: np.ndarray, c: np.ndarray, v0: np.ndarray, 
     return value
 
 
+@njit(cache=True)
+def contact_events(t: np.ndarray, y: np.ndarray, c: np.ndarray, v0: np.ndarray, p: np.ndarray,
+                   table: np.ndarray, flank: np.ndarray, rate: np.ndarray, first: np.ndarray,
+                   last: np.ndarray) -> np.ndarray:
+    """Onset and end of every contact, between the steps; shape (3, n_contacts): the time at
+    which the penetration into its flank rises through zero in the step that ends at its
+    first sample, the penetration rate there, and the time at which it falls to zero in the
+    step after its last sample. [s, m/s, s]
+
+    Contact j is in touch with ``flank[first[j]]`` (+1 / -1) from sample first[j] to last[j]
+    (float sample indices). A contact from the first sample has its onset there, at the
+    sample's ``rate``; one until the last sample ends there. The flank's own penetration,
+    not the deeper of the two: with a small clearance the pin may cross to the other flank
+    within the step.
+    """
+    n = t.shape[0]
+    nc = first.shape[0]
+    out = np.empty((3, nc))
+    ys = np.zeros(m.N_STATE)
+    dy = np.empty(m.N_STATE)
+    diag = np.empty(m.N_DIAG)
+    for j in range(nc):
+        i0 = int(first[j])
+        pos = flank[i0] > 0.0
+        # the onset in step i0, then the end in step last + 1: one crossing call site
+        for which in range(2):
+            k = i0 if which == 0 else int(last[j]) + 1
+            if (which == 0 and i0 < 1) or k >= n:
+                out[2 * which, j] = t[min(k, n - 1)]
+                if which == 0:
+                    out[1, j] = rate[i0]
+                continue
+            tc = channel_crossing(t, y, c, v0, p, table, k, m.D_DPOS if pos else m.D_DNEG,
+                                  0.0, 1.0, 0.0, 0.0, 0.0, False)
+            out[2 * which, j] = tc
+            if which == 0:  # the rate there (as channel_at at the time tc)
+                kk = min(max(_bisect(t, tc, True), 1), n - 1)
+                h = t[kk] - t[kk - 1]
+                th = min(1.0, max(0.0, (tc - t[kk - 1]) / h)) if h > 0.0 else 0.0
+                out[1, j] = _channel(t, y, c, v0, p, table, kk, th,
+                                     m.D_RPOS if pos else m.D_RNEG, ys, dy, diag)
+    return out
+
+
 @dataclass(frozen=True)
 class DenseOutput:
     """The solver's continuous extension and what is needed to evaluate the model on it.
@@ -393,6 +458,16 @@ class DenseOutput:
                                 self.law_table, int(k), int(channel), float(th_lo),
                                 float(th_hi), float(ref[0]), float(ref[1]), float(level),
                                 bool(absolute))
+
+    def contact_events(self, flank: Array, rate: Array, first: Array,
+                       last: Array) -> Array:
+        """:func:`contact_events` on this solution: (3, n) onset times [s], rates there
+        [m/s] and end times [s] of the contacts from sample first[j] to last[j]."""
+        return contact_events(self.t, self.y, self.coefficients, self.impact_speed, self.p,
+                              self.law_table, np.ascontiguousarray(flank, dtype=float),
+                              np.ascontiguousarray(rate, dtype=float),
+                              np.ascontiguousarray(first, dtype=float),
+                              np.ascontiguousarray(last, dtype=float))
 
     def channel_at(self, time: float, channel: int) -> float:
         """Diagnostic ``channel`` (model.D_*) at one time within the motion."""

@@ -72,6 +72,7 @@ import numpy as np
 from ..errors import ParameterError
 from ..units import MM_PER_M
 from . import model as m
+from .dense import screen_grid
 
 if TYPE_CHECKING:
     from .result import DynamicsResult
@@ -247,12 +248,10 @@ class _Extremes:
         if self.screen is None:
             return self.t, res.eps2 - res.eps2_nominal
         if "grid" not in res._cache:
-            t = self.t
-            q = self.screen.shape[1] - 1
-            th = np.linspace(0.0, 1.0, q + 1)[:-1]
-            tg = np.append((t[:-1, None] + th[None, :] * np.diff(t)[:, None]).ravel(), t[-1])
-            eg = np.append(self.screen[:, :-1].ravel(), self.screen[-1, -1])
-            res._cache["grid"] = (tg, eg - np.interp(tg, t, res.eps2_nominal), q)
+            # the screen's points (ends of a step once) and dev there, the nominal
+            # acceleration linear between the samples
+            tg, dev = screen_grid(self.t, self.screen, np.ascontiguousarray(res.eps2_nominal))
+            res._cache["grid"] = (tg, dev, self.screen.shape[1] - 1)
         tg, dev, _ = res._cache["grid"]
         return tg, dev
 
@@ -268,23 +267,21 @@ class _Extremes:
         return self.dense.crossing(k, m.D_EPS, i / q, (i + 1) / q, level,
                                    (float(eps_nom[0]), float(eps_nom[1])), absolute)
 
-    def contact_end(self, k: int, flank: float) -> float:
-        """Time in step k at which the penetration into ``flank`` (+1/-1) falls to zero (the
-        step's end without dense output). The flank's own distance, not the deeper of the
-        two: with a small clearance the pin may cross to the other flank within the step."""
-        if self.dense is None:
-            return float(self.t[k])
-        return self.dense.crossing(k, m.D_DPOS if flank > 0 else m.D_DNEG, 0.0, 1.0)
-
-    def onset(self, i: int) -> tuple[float, float]:
-        """(time, penetration rate) at which the penetration into the flank in contact at
-        sample i rises through zero in the step that ends there (the sample itself without
-        dense output)."""
-        if self.dense is None or i < 1:
-            return float(self.t[i]), float(self.res.penetration_rate[i])
-        pos = self.res.flank[i] > 0
-        tc = self.dense.crossing(i, m.D_DPOS if pos else m.D_DNEG, 0.0, 1.0)
-        return tc, self.dense.channel_at(tc, m.D_RPOS if pos else m.D_RNEG)
+    def events(self, segs: list[tuple[int, int]]) -> tuple[list[tuple[float, float]],
+                                                           list[float]]:
+        """The onset (time, penetration rate) and the end time of every contact (first,
+        last sample) of ``segs``: where the penetration into its flank rises through zero in
+        the step that ends at its first sample, and falls to zero in the step after its last
+        (:func:`.dense.contact_events`; the samples themselves without dense output). A
+        contact until the motion's end ends there."""
+        res, t = self.res, self.t
+        n = len(t)
+        if self.dense is None or not segs:
+            return ([(float(t[i]), float(res.penetration_rate[i])) for i, _ in segs],
+                    [float(t[min(j + 1, n - 1)]) for _, j in segs])
+        first, last = np.array(segs, dtype=float).T
+        ev = self.dense.contact_events(res.flank, res.penetration_rate, first, last)
+        return list(zip(ev[0].tolist(), ev[1].tolist(), strict=True)), ev[2].tolist()
 
 
 def _settled(t: np.ndarray, dev: np.ndarray, thr: float, start: float, stop: float,
@@ -380,12 +377,10 @@ def compute_metrics(res: DynamicsResult, window_deg: float = DEFAULT_WINDOW_DEG,
     ext = _Extremes(res)
     n = len(t)
     nan = math.nan
-    # the end of each contact: where the penetration falls to zero in the step after its
-    # last sample (the motion's end when the contact lasts until the pin leaves)
-    ends = [ext.contact_end(j + 1, res.flank[j]) if j + 1 < n else float(t[-1])
-            for _, j in segs]
-    # and its onset: where the penetration rises through zero, with the rate there
-    starts = [ext.onset(i) for i, _ in segs]
+    # each contact's onset (where the penetration rises through zero, with the rate there)
+    # and end (where it falls to zero in the step after its last sample; the motion's end
+    # when the contact lasts until the pin leaves)
+    starts, ends = ext.events(segs)
     w1, a0 = res.design.omega1, res.design.alpha0
     impacts = tuple(
         Impact(t0, math.degrees(-a0 + w1 * t0), int(res.flank[i]), v0, end - t0,
