@@ -263,9 +263,11 @@ class _Extremes:
         tg, dev, q = self.res._cache["grid"]
         k, i = divmod(j, q)
         k = min(k + 1, len(self.t) - 1)
-        eps_nom = np.interp((tg[j], tg[j + 1]), self.t, self.res.eps2_nominal)
-        return self.dense.crossing(k, m.D_EPS, i / q, (i + 1) / q, level,
-                                   (float(eps_nom[0]), float(eps_nom[1])), absolute)
+        # the nominal at both grid points, linear in step k (as :func:`.dense.screen_grid`)
+        nom = self.res.eps2_nominal
+        n0, n1 = float(nom[k - 1]), float(nom[k])
+        ref = (n0 + (i / q) * (n1 - n0), n0 + ((i + 1) / q) * (n1 - n0) if i + 1 < q else n1)
+        return self.dense.crossing(k, m.D_EPS, i / q, (i + 1) / q, level, ref, absolute)
 
     def events(self, segs: list[tuple[int, int]]) -> tuple[list[tuple[float, float]],
                                                            list[float]]:
@@ -289,10 +291,12 @@ def _settled(t: np.ndarray, dev: np.ndarray, thr: float, start: float, stop: flo
     """First time after ``start`` from which |dev| stays below ``thr`` until ``stop``."""
     if not (math.isfinite(start) and math.isfinite(stop)):
         return start
-    idx = np.flatnonzero((t >= start) & (t < stop) & (np.abs(dev) >= thr))
+    i0 = int(np.searchsorted(t, start))  # the points start <= t < stop
+    i1 = int(np.searchsorted(t, stop))
+    idx = np.flatnonzero(np.abs(dev[i0:i1]) >= thr)
     if idx.size == 0:
         return start
-    k = int(idx[-1])
+    k = i0 + int(idx[-1])
     end = float(t[min(k + 1, len(t) - 1)])
     if ext is None or k + 1 >= len(t):
         return end
@@ -317,16 +321,17 @@ def _node_after(t: np.ndarray, dev: np.ndarray, edge: float, reach: float,
     changes sign (edge + reach if none: the signal is smooth there)."""
     if not math.isfinite(edge):
         return edge
-    k = int(np.searchsorted(t, edge))
-    sign = np.sign(dev)
-    for j in range(max(k, 1), len(t)):
-        if t[j - 1] > edge + reach:
-            break
-        if sign[j] != sign[j - 1]:
-            if ext is None:
-                return float(t[j - 1])
-            return min(max(ext.refine(j - 1, 0.0, False, float(t[j - 1])), edge), edge + reach)
-    return edge + reach
+    # the first j >= max(k, 1) with t[j - 1] <= edge + reach at which the sign changes
+    j0 = max(int(np.searchsorted(t, edge)), 1)
+    j1 = min(int(np.searchsorted(t, edge + reach, side="right")), len(t) - 1)
+    sign = np.sign(dev[j0 - 1:j1 + 1])
+    change = np.flatnonzero(sign[1:] != sign[:-1])
+    if change.size == 0:
+        return edge + reach
+    j = j0 + int(change[0])
+    if ext is None:
+        return float(t[j - 1])
+    return min(max(ext.refine(j - 1, 0.0, False, float(t[j - 1])), edge), edge + reach)
 
 
 def _node_before(t: np.ndarray, dev: np.ndarray, edge: float, reach: float,
@@ -337,16 +342,19 @@ def _node_before(t: np.ndarray, dev: np.ndarray, edge: float, reach: float,
         return edge
     if abs(float(np.interp(edge, t, dev))) < thr:
         return edge - reach
-    k = int(np.searchsorted(t, edge, side="right")) - 1
-    sign = np.sign(dev)
-    for j in range(min(k, len(t) - 1), 0, -1):
-        if t[j] < edge - reach:
-            break
-        if sign[j] != sign[j - 1]:
-            if ext is None:
-                return float(t[j])
-            return max(min(ext.refine(j - 1, 0.0, False, float(t[j])), edge), edge - reach)
-    return edge - reach
+    # the last j <= min(k, n - 1), j >= 1 with t[j] >= edge - reach at which the sign changes
+    j1 = min(int(np.searchsorted(t, edge, side="right")) - 1, len(t) - 1)
+    j0 = max(int(np.searchsorted(t, edge - reach)), 1)
+    if j1 < j0:
+        return edge - reach
+    sign = np.sign(dev[j0 - 1:j1 + 1])
+    change = np.flatnonzero(sign[1:] != sign[:-1])
+    if change.size == 0:
+        return edge - reach
+    j = j0 + int(change[-1])
+    if ext is None:
+        return float(t[j])
+    return max(min(ext.refine(j - 1, 0.0, False, float(t[j])), edge), edge - reach)
 
 
 def contact_segments(flank: np.ndarray) -> list[tuple[int, int]]:
