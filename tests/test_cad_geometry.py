@@ -6,6 +6,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from shapely.geometry import Point
 
 from genevakit.cad.geometry import Arc, Line, Part, Profile, circle
@@ -143,3 +145,25 @@ def test_invariant_integrals_closed_forms() -> None:
     a1, j1 = 4 * invariant_integrals(edge)
     assert a1 == pytest.approx(s * s, rel=RTOL_EXACT)
     assert j1 == pytest.approx(s**4 / 6.0, rel=RTOL_EXACT)
+
+
+@settings(deadline=None, max_examples=60)
+@given(cx=st.floats(-50, 50), cy=st.floats(-50, 50), r=st.floats(0.5, 80),
+       start=st.floats(-7, 7), sweep=st.floats(-6.28, 6.28).filter(lambda s: abs(s) > 1e-3),
+       px=st.floats(-150, 150), py=st.floats(-150, 150))
+def test_distance_to_an_arc_and_a_line(cx, cy, r, start, sweep, px, py):
+    # geometry.distance_to, exact, against shapely's distance to the primitive (the arc
+    # sampled to a sagitta of 0.1 micrometre: the chords are off the arc by that at most)
+    import shapely
+    from shapely.geometry import LineString
+
+    from genevakit.cad.geometry import Arc, Line, Polyline, distance_to
+
+    arc = Arc((cx, cy), r, start, sweep)
+    line = Line(arc.start, arc.end)
+    poly = Polyline.from_array(arc.points(0.05))
+    for item, tol in ((arc, 1e-4), (line, 1.0), (poly, 1.0)):
+        pts = item.points(tol) if item is not arc else arc.points(1e-7)
+        ref = float(shapely.distance(shapely.Point(px, py), LineString(pts)))
+        got = distance_to(item, (px, py))
+        assert abs(got - ref) <= (1.1e-7 if item is arc else 1e-9)

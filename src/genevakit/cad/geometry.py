@@ -104,6 +104,33 @@ def invariant_integrals(item: Primitive) -> NDArray[np.float64]:
     return _segment_invariants(item.points(1.0))
 
 
+def distance_to(item: Primitive, point: Point) -> float:
+    """Distance from ``point`` to a line segment or a circular arc (exact), or to the chords
+    of a polyline. [mm]"""
+    px, py = float(point[0]), float(point[1])
+    if isinstance(item, Line):
+        (x0, y0), (x1, y1) = item.start, item.end
+        dx, dy = x1 - x0, y1 - y0
+        l2 = dx * dx + dy * dy
+        u = 0.0 if l2 == 0.0 else min(1.0, max(0.0, ((px - x0) * dx + (py - y0) * dy) / l2))
+        return math.hypot(px - x0 - u * dx, py - y0 - u * dy)
+    if isinstance(item, Arc):
+        cx, cy = item.center
+        # the polar angle of the point seen from the centre, from the arc's start in its sense
+        rel = ((math.atan2(py - cy, px - cx) - item.start_angle)
+               * math.copysign(1.0, item.sweep)) % (2.0 * math.pi)
+        if rel <= abs(item.sweep):  # the nearest point of the circle is on the arc
+            return abs(math.hypot(px - cx, py - cy) - item.radius)
+        return min(math.dist((px, py), item.start), math.dist((px, py), item.end))
+    p = item.array
+    d = p[1:] - p[:-1]
+    l2 = (d * d).sum(axis=1)
+    rel = np.array([px, py]) - p[:-1]
+    u = np.clip(np.divide((rel * d).sum(axis=1), l2, out=np.zeros_like(l2), where=l2 > 0.0),
+                0.0, 1.0)
+    return float(np.hypot(*(rel - u[:, None] * d).T).min())
+
+
 @dataclass(frozen=True)
 class Line:
     """Straight segment. [mm]"""
@@ -229,7 +256,7 @@ class Polyline:
     def from_array(cls, p: NDArray[np.float64], chord_error: float = 0.0,
                    label: str = "") -> Polyline:
         arr = np.array(p, dtype=float)
-        out = cls(tuple(map(tuple, arr.tolist())), chord_error, label)
+        out = cls(tuple(zip(*arr.T.tolist(), strict=True)), chord_error, label)
         arr.flags.writeable = False
         out.__dict__["array"] = arr  # the cached_property below, already known
         return out
@@ -266,8 +293,9 @@ class Polyline:
     def integrals(self) -> NDArray[np.float64]:
         return _segment_integrals(self.array)
 
-    @property
+    @functools.cached_property
     def length(self) -> float:
+        """Length of the chords (computed once). [mm]"""
         p = self.array
         return float(np.hypot(p[1:, 0] - p[:-1, 0], p[1:, 1] - p[:-1, 1]).sum())
 

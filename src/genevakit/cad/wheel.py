@@ -49,6 +49,7 @@ from .geometry import (
     Profile,
     chained,
     circle,
+    distance_to,
     invariant_integrals,
 )
 from .parameters import ResolvedParameters, round_down_mm
@@ -291,13 +292,10 @@ def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters
     # locking arc between slot 0 and slot 1
     half_pitch = math.pi / z
     center = np.array([a * math.cos(half_pitch), a * math.sin(half_pitch)])
-    # the slot's distance from the lock centre: its lines and arcs as drawn (at the drawing's
-    # tolerance), the curved flank exactly, so that the locking arc does not depend on how
-    # finely the flank was sampled
-    fine = np.concatenate([q for it, q in zip(half, drawn, strict=True)
-                           if not (isinstance(it, Polyline) and it.label == "flank")])
-    d_slot = min(float(np.min(np.hypot(*(fine - center).T))),
-                 float(shapely.distance(shapely.Point(center), LineString(fine))))
+    # the slot's distance from the lock centre: its lines and arcs and the curved flank
+    # exactly, so that the locking arc does not depend on how finely anything was sampled
+    d_slot = min(distance_to(it, (float(center[0]), float(center[1]))) for it in half
+                 if not (isinstance(it, Polyline) and it.label == "flank"))
     nodes = None
     if curved:
         d_flank, nodes = _nearest_on_flank(program, design.alpha_p, s_end, center)
