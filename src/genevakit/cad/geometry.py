@@ -125,10 +125,10 @@ def distance_to(item: Primitive, point: Point) -> float:
     p = item.array
     d = p[1:] - p[:-1]
     l2 = (d * d).sum(axis=1)
-    rel = np.array([px, py]) - p[:-1]
-    u = np.clip(np.divide((rel * d).sum(axis=1), l2, out=np.zeros_like(l2), where=l2 > 0.0),
+    to_p = np.array([px, py]) - p[:-1]
+    u = np.clip(np.divide((to_p * d).sum(axis=1), l2, out=np.zeros_like(l2), where=l2 > 0.0),
                 0.0, 1.0)
-    return float(np.hypot(*(rel - u[:, None] * d).T).min())
+    return float(np.hypot(*(to_p - u[:, None] * d).T).min())
 
 
 @dataclass(frozen=True)
