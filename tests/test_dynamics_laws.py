@@ -200,3 +200,31 @@ def test_soft_contact_warns(standard_design):
     assert check_parameters(standard_design, program, stiff,
                             nominal_contact_force(standard_design, program, stiff, j),
                             warn=False) == []
+
+
+@pytest.mark.parametrize("kind", ["classic", "combined"])
+@given(design=__import__("strategies").designs(), resisting=st.floats(0.0, 50.0),
+       inertia=st.floats(0.01, 5.0))
+def test_nominal_force_through_the_pressure_angle(kind, design, resisting, inertia):
+    # the nominal contact force's lever |t . C| against the pressure-angle form of the
+    # issue, rho cos(pressure angle) with contour.PathGeometry's angle, on the same samples
+    import numpy as np
+
+    from genevakit.contour import pin_path
+    from genevakit.errors import GenevaError
+
+    try:
+        program = make_program(design, kind)
+        program.derivatives(np.array([0.0]))
+    except GenevaError:
+        return
+    params = DynamicsParameters(resisting_torque_N_m=resisting)
+    force, where = nominal_contact_force(design, program, params, inertia)
+    alpha = np.linspace(-design.alpha0, design.alpha0, 361)
+    st_ = program.at_crank_angle(alpha)
+    geo = pin_path(program, alpha)
+    torque = inertia * st_.eps2 + params.total_resisting_torque_N_m * np.sign(st_.omega2)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ref = np.abs(torque) / (geo.rho * np.cos(geo.pressure_angle))
+    ref = np.where(np.isfinite(ref), ref, 0.0)
+    assert force == pytest.approx(ref.max(), rel=1e-9)

@@ -414,7 +414,10 @@ def nominal_contact_force(design: GenevaDesign, program: Any, params: DynamicsPa
     # contour.PathGeometry's tangent is undefined (NaN, with a numpy warning) where the
     # path's first two derivatives vanish together; such isolated points are skipped
     with np.errstate(invalid="ignore", divide="ignore"):
-        lever = geo.rho * np.cos(geo.pressure_angle)
+        # the lever rho cos(pressure angle) = |n . rho e_circ| = |t . C|: the pin centre C
+        # along the path's unit tangent t (n = t turned by -90 deg, rho e_circ = C turned by
+        # +90 deg), without the angles
+        lever = np.abs((geo.tangent * geo.xy[0]).sum(axis=0))
         force = np.abs(torque) / lever
     force = np.where(np.isfinite(force), force, 0.0)
     i = int(np.argmax(force))
