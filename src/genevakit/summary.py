@@ -55,7 +55,7 @@ def motion_peaks(program: MotionProgram, n: int = PEAK_SAMPLES) -> MotionPeaks:
     neighbouring samples). The values are those of the program at points evaluated, so
     never above the true peak."""
     d = program.design
-    grids = [np.linspace(-d.alpha0, d.alpha0, n), [-d.alpha_p, d.alpha_p]]
+    grids = [np.linspace(-d.alpha0, d.alpha0, n), np.array([-d.alpha_p, d.alpha_p])]
     if program.curved:
         section = np.linspace(d.alpha_p, d.alpha0, PEAK_SECTION_SAMPLES)
         grids += [section, -section]
