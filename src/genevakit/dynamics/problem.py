@@ -95,7 +95,7 @@ class Problem:
                                      if params.mouth_corner else 0.0)
         self.h_max = math.radians(params.max_step_deg) / d.omega1
         self.h_min = 1e-13 * self.t_end
-        self.beta_hold = float(program.derivatives(np.array([-d.alpha0]))[0, 0])
+        self.beta_hold = float(nominal.beta[0])  # the program at alpha = -alpha0
         #: the wheel's state at release: the hold angle plus the locking play's offset
         self.beta_release = self.beta_hold + params.release_angle_rad
         self.omega_release = float(params.release_speed_rad_s)

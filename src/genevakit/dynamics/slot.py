@@ -42,7 +42,7 @@ import math
 import numpy as np
 
 from .._kernels import njit  # the AOT module or numba's JIT: see _kernels
-from ..pin_path import law_derivative, path_point3_sc, shifted_point
+from ..pin_path import flank_point_xy, law_derivative, path_point3_sc, shifted_point
 from ..program import MotionProgram
 
 #: Newton iterations of the foot-point solve. From the radial guess it takes one path
@@ -188,12 +188,10 @@ def flank_offset_from(px: float, py: float, start: float, s_start: float, c_star
 def mouth_corner(program: MotionProgram, on: bool = True) -> np.ndarray:
     """The ``corner`` argument of :func:`flank_offset`: [switch, M_x, M_y, r + e/2], M the +y
     flank's end point at the mouth (alpha = -alpha0) in the wheel frame. [m]"""
-    from ..contour import flank_points
-
     d = program.design
-    with np.errstate(invalid="ignore", divide="ignore"):
-        mx, my = flank_points(program, np.array([-d.alpha0]))[:, 0]
-    return np.array([1.0 if on else 0.0, float(mx), float(my), d.r + 0.5 * d.e])
+    mx, my = flank_point_xy(-d.alpha0, d.a, d.b, d.alpha_p, program.curved, program.path_table,
+                            program.compensated, program.shift_table, d.r + 0.5 * d.e)
+    return np.array([1.0 if on else 0.0, mx, my, d.r + 0.5 * d.e])
 
 
 def path_depth(program: MotionProgram) -> float:
