@@ -46,11 +46,11 @@ def main() -> None:
         "new": lambda: one("combined", keys), "comb": lambda: one("combined", given),
         "clas": lambda: one("classic", given), "clas_j": lambda: one("classic", keys),
         "j": lambda: Geneva(**keys).wheel_inertia("combined"),
-        "study": lambda: one("combined", study)}, 100)
+        "study": lambda: one("combined", study)}, 300)
     t_new, t_comb, t_clas, t_clas_j, t_j, t_study = (
         best[k] for k in ("new", "comb", "clas", "clas_j", "j", "study"))
     t_design = best_of(design_work, 15)
-    print("pipeline benchmarks (paper example, b = 92 mm; best of 100 interleaved rounds)")
+    print("pipeline benchmarks (paper example, b = 92 mm; best of 300 interleaved rounds)")
     print(f"  new design end to end, combined, default J  {t_new * 1e3:8.2f} ms "
           f"({1 / t_new:.0f} per second)")
     print(f"  the same with J given                       {t_comb * 1e3:8.2f} ms "
