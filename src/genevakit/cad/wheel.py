@@ -135,10 +135,11 @@ def _merge_lines(items: list[Primitive]) -> list[Primitive]:
     for it in items:
         prev = out[-1] if out else None
         if isinstance(it, Line) and isinstance(prev, Line) and math.dist(prev.end, it.start) < 1e-9:
-            u = np.subtract(prev.end, prev.start)
-            v = np.subtract(it.end, it.start)
-            cross = float(u[0] * v[1] - u[1] * v[0])
-            if abs(cross) <= 1e-12 * float(np.hypot(*u) * np.hypot(*v)) and float(u @ v) > 0:
+            ux, uy = prev.end[0] - prev.start[0], prev.end[1] - prev.start[1]
+            vx, vy = it.end[0] - it.start[0], it.end[1] - it.start[1]
+            cross = ux * vy - uy * vx
+            if abs(cross) <= 1e-12 * math.hypot(ux, uy) * math.hypot(vx, vy) \
+                    and ux * vx + uy * vy > 0:
                 out[-1] = Line(prev.start, it.end)
                 continue
         out.append(it)
@@ -329,12 +330,11 @@ def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters
         raise ParameterError("locking_disc_radius_mm", disc_r,
                              "a radius at which the locking arc meets the rim beyond the slot "
                              "mouth corner")
-    p1 = np.array([rim * math.cos(p1_ang), rim * math.sin(p1_ang)])
-    p2 = np.array([rim * math.cos(half_pitch + phi), rim * math.sin(half_pitch + phi)])
-    th1 = math.atan2(*(p1 - center)[::-1])
-    th2 = math.atan2(*(p2 - center)[::-1])
+    cx, cy = float(center[0]), float(center[1])
+    th1 = math.atan2(rim * math.sin(p1_ang) - cy, rim * math.cos(p1_ang) - cx)
+    th2 = math.atan2(rim * math.sin(half_pitch + phi) - cy, rim * math.cos(half_pitch + phi) - cx)
     sweep = (th2 - th1 + math.pi) % (2.0 * math.pi) - math.pi
-    lock_arc = Arc((float(center[0]), float(center[1])), lock_r, th1, sweep)
+    lock_arc = Arc((cx, cy), lock_r, th1, sweep)
     pitch = 2.0 * math.pi / z
     corner1_ang = pitch - corner_ang  # -y mouth corner of slot 1
     unit: list[Primitive] = [
@@ -454,7 +454,8 @@ def wheel_integrals(design: GenevaDesign, program: MotionProgram,
     """
     pitch = _pitch(design, program, prm, 0.0)  # the flank at TOPOLOGY_POINTS
     tol = max(prm.chord_tolerance_mm, TOPOLOGY_ARC_TOLERANCE_MM)  # arcs, for the topology
-    chain = LineString(np.concatenate([it.points(tol)[:-1] for it in pitch.unit]
+    chain = LineString(np.concatenate([(it.array if isinstance(it, Polyline)
+                                        else it.points(tol))[:-1] for it in pitch.unit]
                                       + [[pitch.unit[-1].end]]))
     if not chain.is_simple:  # the rest of the outline repeats it within its own pitch
         pitch = _pitch(design, program, prm)  # at the drawing's tolerance before giving up
