@@ -258,11 +258,11 @@ def test_the_wheels_j_is_the_limit_of_the_drawn_parts(changes) -> None:
                          ids=["default", "compensated", "alpha_p 20", "z 6"])
 def test_nearest_point_of_the_flank_against_a_bounded_minimisation(changes) -> None:
     # the locking arc's radius comes from the distance of its centre to the curved flank:
-    # found on the flank's interpolant and refined on the exact curve, it must equal the
-    # minimum scipy's bounded search finds on the exact curve (or an end's distance) for any
-    # point 1 mm or more away -- the lock centre, points beyond and just inside either end,
-    # random points -- and never fall below it; the returned nodes are the flank at the
-    # quadrature's Chebyshev points
+    # bracketed on 65 exact points and refined on the exact curve, it must equal the minimum
+    # scipy's bounded search finds on the exact curve (or an end's distance) for any point
+    # 1 mm or more away -- the lock centre, points beyond and just inside either end, random
+    # points -- and never fall below it; the quadrature samples the flank at its Chebyshev
+    # points
     import math
 
     from scipy.optimize import minimize_scalar
@@ -271,6 +271,7 @@ def test_nearest_point_of_the_flank_against_a_bounded_minimisation(changes) -> N
     from genevakit.cad.wheel import (
         FLANK_NODES,
         _flank_fn,
+        _flank_nodes,
         _nearest_on_flank,
         _quadrature_matrices,
     )
@@ -294,7 +295,7 @@ def test_nearest_point_of_the_flank_against_a_bounded_minimisation(changes) -> N
             for t in rng.uniform(0.0, 2.0 * math.pi, 12)]
     for point in (np.array([a * math.cos(math.pi / z), a * math.sin(math.pi / z)]),
                   np.array([0.5 * a, 0.3 * a]), np.array([2.0 * a, -a]), *out, *near, *rand):
-        got, nodes = _nearest_on_flank(prog, s0, s1, point)
+        got = _nearest_on_flank(prog, s0, s1, point)
 
         def dist(s: float, point: np.ndarray = point) -> float:
             return float(np.hypot(*(fn(np.array([-s]))[0] - point)))
@@ -307,5 +308,7 @@ def test_nearest_point_of_the_flank_against_a_bounded_minimisation(changes) -> N
         assert got >= want - 1e-10
         if want >= 1.0:  # its domain: a point a wall thickness or more from the flank
             assert got == pytest.approx(want, abs=1e-9)
-        x = _quadrature_matrices(FLANK_NODES)[0]
-        assert np.array_equal(nodes, fn(-(0.5 * (s0 + s1) + 0.5 * (s1 - s0) * x)))
+    # the quadrature's samples: the flank at its Chebyshev points
+    x = _quadrature_matrices(FLANK_NODES)[0]
+    assert np.array_equal(_flank_nodes(prog, s0, s1, FLANK_NODES),
+                          fn(-(0.5 * (s0 + s1) + 0.5 * (s1 - s0) * x)))

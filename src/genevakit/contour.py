@@ -163,14 +163,22 @@ def flank_path(program: MotionProgram, alpha: ArrayLike) -> PathGeometry:
     return PathGeometry(al, np.hypot(xy[0, 0], xy[0, 1]), np.arctan2(xy[0, 1], xy[0, 0]), xy)
 
 
+def flank_kernel_args(program: MotionProgram) -> tuple[Any, ...]:
+    """The arguments that follow the crank angle(s) in the flank kernels of
+    :mod:`genevakit.pin_path` (``flank_points_xy``, ``flank_point_xy``,
+    ``nearest_flank_distance``) for the program's +y flank: (a, b, alpha_p, curved, law
+    table, compensated, shift table, r + e/2). [m, rad]"""
+    d = program.design
+    return (d.a, d.b, d.alpha_p, program.curved, program.path_table, program.compensated,
+            program.shift_table, d.r + 0.5 * d.e)
+
+
 def flank_points(program: MotionProgram, alpha: ArrayLike) -> NDArray[np.float64]:
     """Points of the +y (driving) flank at crank angles alpha <= 0, shape (2, n): the offset
     by r + e/2 of :func:`flank_path` (:meth:`PathGeometry.offset`), in one compiled pass
     (:func:`genevakit.pin_path.flank_points_xy`). [m]"""
-    d = program.design
     al = np.ascontiguousarray(np.atleast_1d(np.asarray(alpha, dtype=float)).reshape(-1))
-    return flank_points_xy(al, d.a, d.b, d.alpha_p, program.curved, program.path_table,
-                           program.compensated, program.shift_table, d.r + 0.5 * d.e)
+    return flank_points_xy(al, *flank_kernel_args(program))
 
 
 def offset_polar(rho: ArrayLike, theta: ArrayLike, gamma: ArrayLike,

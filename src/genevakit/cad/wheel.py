@@ -32,7 +32,7 @@ import shapely
 from numpy.typing import NDArray
 from shapely.geometry import LineString
 
-from ..contour import flank_points, pin_path
+from ..contour import flank_kernel_args, flank_points, pin_path
 from ..design import GenevaDesign
 from ..errors import ParameterError
 from ..pin_path import nearest_flank_distance
@@ -261,8 +261,6 @@ class _Pitch:
     bore: float
     flank_err: float
     flank_range: tuple[float, float] | None  #: s = -alpha of the curved flank, None: straight
-    #: the curved flank at the Chebyshev points of flank_range (None: straight) [mm]
-    flank_nodes: NDArray[np.float64] | None = None
 
 
 def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters,
@@ -297,10 +295,8 @@ def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters
     # exactly, so that the locking arc does not depend on how finely anything was sampled
     d_slot = min(distance_to(it, (float(center[0]), float(center[1]))) for it in half
                  if not (isinstance(it, Polyline) and it.label == "flank"))
-    nodes = None
     if curved:
-        d_flank, nodes = _nearest_on_flank(program, design.alpha_p, s_end, center)
-        d_slot = min(d_slot, d_flank)
+        d_slot = min(d_slot, _nearest_on_flank(program, design.alpha_p, s_end, center))
     run = prm.running_clearance_mm
     if prm.locking_disc_radius_mm is None:
         lock_r = d_slot - 2.0 * prm.min_wall_mm
@@ -354,23 +350,20 @@ def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters
         raise ParameterError("bore_diameter_mm", bore,
                              f"a diameter below {2 * hub:.4g} mm (the bore would cut the slots)")
     return _Pitch(tuple(unit), tuple(half), rim, center, lock_r, disc_r, lock_arc, d_slot,
-                  depth, bore, flank_err, (design.alpha_p, s_end) if curved else None, nodes)
+                  depth, bore, flank_err, (design.alpha_p, s_end) if curved else None)
 
 
 def _nearest_on_flank(program: MotionProgram, s0: float, s1: float,
-                      point: NDArray[np.float64]) -> tuple[float, NDArray[np.float64]]:
+                      point: NDArray[np.float64]) -> float:
     """Smallest distance from ``point`` to the exact curved flank fn(-s), s in [s0, s1]
     (:func:`genevakit.pin_path.nearest_flank_distance`: NEAREST_GRID points, golden
-    sections to round-off on the bracket of the nearest, both ends), and the flank at the
-    FLANK_NODES Chebyshev points of [s0, s1] (for :func:`_flank_invariants`). Exact for a
-    point 1 mm or more from the flank (the locking arc's centre is a wall thickness away);
-    nearer, where the distance has a sharp minimum, an upper bound. [mm]"""
-    d = program.design
+    sections to round-off on the bracket of the nearest, both ends). Exact for a point 1 mm
+    or more from the flank (the locking arc's centre is a wall thickness away); nearer,
+    where the distance has a sharp minimum, an upper bound. [mm]"""
     dist = nearest_flank_distance(s0, s1, float(point[0]) / MM_PER_M,
-                                  float(point[1]) / MM_PER_M, d.a, d.b, d.alpha_p,
-                                  program.curved, program.path_table, program.compensated,
-                                  program.shift_table, d.r + 0.5 * d.e, NEAREST_GRID)
-    return dist * MM_PER_M, _flank_nodes(program, s0, s1, FLANK_NODES)
+                                  float(point[1]) / MM_PER_M, *flank_kernel_args(program),
+                                  NEAREST_GRID)
+    return dist * MM_PER_M
 
 
 #: Evenly spaced points of the exact flank on which its nearest point is bracketed.
@@ -405,15 +398,13 @@ TOPOLOGY_ARC_TOLERANCE_MM = 0.01
 
 
 def _flank_invariants(program: MotionProgram, s0: float, s1: float,
-                      nodes: int = FLANK_NODES,
-                      pts: NDArray[np.float64] | None = None) -> NDArray[np.float64]:
+                      nodes: int = FLANK_NODES) -> NDArray[np.float64]:
     """[A, J] contribution of the exact curved flank fn(-s), s from s0 to s1, by the
     rotation-invariant forms of :func:`genevakit.cad.geometry.invariant_integrals`: x(s) and
     y(s) interpolated at Chebyshev points and differentiated as the interpolant, integrated by
     Gauss-Legendre. [mm^2, mm^4]"""
     _, value, slope, w = _quadrature_matrices(nodes)
-    if pts is None:  # (``pts``: the flank there, already evaluated)
-        pts = _flank_nodes(program, s0, s1, nodes)
+    pts = _flank_nodes(program, s0, s1, nodes)
     px, py = value @ pts[:, 0], value @ pts[:, 1]
     dx, dy = slope @ pts[:, 0], slope @ pts[:, 1]
     form = (px * dy - py * dx) * w  # x dy - y dx, in the variable u (its scale cancels)
@@ -471,8 +462,7 @@ def wheel_integrals(design: GenevaDesign, program: MotionProgram,
     total = np.sum([invariant_integrals(it) for it in rest], axis=0)
     if flanks:
         assert pitch.flank_range is not None
-        total = total + len(flanks) * _flank_invariants(program, *pitch.flank_range,
-                                                        pts=pitch.flank_nodes)
+        total = total + len(flanks) * _flank_invariants(program, *pitch.flank_range)
     total = design.slots * total
     for hole in _bore(pitch.bore):
         total = total + np.sum([invariant_integrals(it) for it in hole.items], axis=0)

@@ -188,9 +188,10 @@ def flank_offset_from(px: float, py: float, start: float, s_start: float, c_star
 def mouth_corner(program: MotionProgram, on: bool = True) -> np.ndarray:
     """The ``corner`` argument of :func:`flank_offset`: [switch, M_x, M_y, r + e/2], M the +y
     flank's end point at the mouth (alpha = -alpha0) in the wheel frame. [m]"""
+    from ..contour import flank_kernel_args
+
     d = program.design
-    mx, my = flank_point_xy(-d.alpha0, d.a, d.b, d.alpha_p, program.curved, program.path_table,
-                            program.compensated, program.shift_table, d.r + 0.5 * d.e)
+    mx, my = flank_point_xy(-d.alpha0, *flank_kernel_args(program))
     return np.array([1.0 if on else 0.0, mx, my, d.r + 0.5 * d.e])
 
 
