@@ -179,6 +179,7 @@ class CombinedProgram(MotionProgram):
         super().__init__(design)
         self.law = synthesize(design) if law is None else law
         self._table: NDArray[np.float64] | None = None
+        self._shift: NDArray[np.float64] | None = None
 
     @property
     def curved(self) -> bool:
@@ -198,7 +199,10 @@ class CombinedProgram(MotionProgram):
 
     @property
     def shift_table(self) -> NDArray[np.float64]:
-        return shift_table(self.design) if self.compensated else EMPTY_TABLE
+        # computed once, as the law's table (every flank evaluation passes it to the kernel)
+        if self._shift is None:
+            self._shift = shift_table(self.design) if self.compensated else EMPTY_TABLE
+        return self._shift
 
     @property
     def _uses_table(self) -> bool:
