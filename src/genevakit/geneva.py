@@ -28,6 +28,7 @@ from .design_file import SECTIONS, DesignFile, design_toml, load_design_file, pa
 from .errors import DesignError, GenevaError, ParameterError
 from .program import ClassicProgram, CombinedProgram, MotionProgram, make_program
 from .synthesis import PolynomialLaw, from_coefficients, synthesize
+from .units import MM_PER_M
 
 if TYPE_CHECKING:
     from .cad.massprops import MassProperties
@@ -283,8 +284,8 @@ class Geneva:
         r = self.design.r
         pin = sc.entry_path[:, 0]
         # (to the nanometre: a compensated mouth's zero gap is zero, not -5e-14 mm)
-        drive = round((math.dist(sc.flank_pos[:, 0], pin) - r) * 1e3, 6)
-        far = round((math.dist(sc.flank_neg[:, 0], pin) - r) * 1e3, 6)
+        drive = round((math.dist(sc.flank_pos[:, 0], pin) - r) * MM_PER_M, 6)
+        far = round((math.dist(sc.flank_neg[:, 0], pin) - r) * MM_PER_M, 6)
         return MouthMargins(self.locking_play(kind), drive, far)
 
     def peaks(self, kind: str = "combined") -> MotionPeaks:

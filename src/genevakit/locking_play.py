@@ -51,7 +51,6 @@ class LockingPlay:
                 "lateral_at_mouth_mm": self.lateral_at_mouth_mm}
 
 
-
 def locking_play(design: GenevaDesign, running_clearance_mm: float) -> LockingPlay:
     """The play of a wheel whose locking arc is ``running_clearance_mm`` larger in radius than
     the locking disc (see the module)."""

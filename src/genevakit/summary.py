@@ -50,10 +50,9 @@ class MotionPeaks:
 def motion_peaks(program: MotionProgram, n: int = PEAK_SAMPLES) -> MotionPeaks:
     """Peaks of |omega2|, |eps2| and |jerk| over the engagement, searched: n crank angles
     (the ends and the junctions among them) and PEAK_SECTION_SAMPLES on each curved section,
-    then for each quantity its PEAK_CANDIDATES
-    largest local maxima refined twice on PEAK_REFINE_POINTS points of their bracket (the
-    neighbouring samples). The values are those of the program at points evaluated, so
-    never above the true peak."""
+    then for each quantity its PEAK_CANDIDATES largest local maxima refined twice on
+    PEAK_REFINE_POINTS points of their bracket (the neighbouring samples). The values are
+    those of the program at points evaluated, so never above the true peak."""
     d = program.design
     grids = [np.linspace(-d.alpha0, d.alpha0, n), np.array([-d.alpha_p, d.alpha_p])]
     if program.curved:
