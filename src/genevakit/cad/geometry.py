@@ -72,7 +72,7 @@ def _segment_invariants(p: NDArray[np.float64]) -> NDArray[np.float64]:
     return np.array([0.5 * cr.sum(), 0.25 * (cr * r2).sum()])
 
 
-def invariant_integrals(item: Primitive) -> NDArray[np.float64]:
+def invariant_pair(item: Primitive) -> tuple[float, float]:
     r"""[A, J] of a primitive by Green's theorem with rotation-invariant 1-forms:
     :math:`A = \tfrac12\int x\,dy - y\,dx`, :math:`J = \tfrac14\int (x^2 + y^2)(x\,dy -
     y\,dx)`, so that a loop made of z rotated copies of a chain has z times the chain's
@@ -83,7 +83,8 @@ def invariant_integrals(item: Primitive) -> NDArray[np.float64]:
     .. math:: A = \tfrac12 (R^2 D + R U), \quad
               J = \tfrac14 ((|c|^2 + R^2) R^2 D + R (|c|^2 + 3 R^2) U + 2 R^2 V),
 
-    :math:`U = \int u\,dt`, :math:`V = \int u^2\,dt`. [mm^2, mm^4]"""
+    :math:`U = \int u\,dt`, :math:`V = \int u^2\,dt`. Plain floats (summed in loops); see
+    :func:`invariant_integrals` for the array. [mm^2, mm^4]"""
     if isinstance(item, Arc):
         cx, cy, r = item.center[0], item.center[1], item.radius
         t0, dt = item.start_angle, item.sweep
@@ -93,15 +94,21 @@ def invariant_integrals(item: Primitive) -> NDArray[np.float64]:
         q = 0.25 * (math.sin(2.0 * t1) - math.sin(2.0 * t0))  # int cos^2 - D/2
         v = cx * cx * (0.5 * dt + q) + cy * cy * (0.5 * dt - q) + cx * cy * (s1 * s1 - s0 * s0)
         c2, r2 = cx * cx + cy * cy, r * r
-        return np.array([0.5 * (r2 * dt + r * u),
-                         0.25 * ((c2 + r2) * r2 * dt + r * (c2 + 3.0 * r2) * u + 2.0 * r2 * v)])
+        return (0.5 * (r2 * dt + r * u),
+                0.25 * ((c2 + r2) * r2 * dt + r * (c2 + 3.0 * r2) * u + 2.0 * r2 * v))
     if isinstance(item, Line):
         (x0, y0), (x1, y1) = item.start, item.end
         dx, dy = x1 - x0, y1 - y0
         cr = x0 * dy - y0 * dx
         r2 = x0 * x0 + y0 * y0 + x0 * dx + y0 * dy + (dx * dx + dy * dy) / 3.0
-        return np.array([0.5 * cr, 0.25 * cr * r2])
-    return _segment_invariants(item.points(1.0))
+        return 0.5 * cr, 0.25 * cr * r2
+    a, j = _segment_invariants(item.array)
+    return float(a), float(j)
+
+
+def invariant_integrals(item: Primitive) -> NDArray[np.float64]:
+    """[A, J] of a primitive as an array (:func:`invariant_pair`). [mm^2, mm^4]"""
+    return np.array(invariant_pair(item))
 
 
 def distance_to(item: Primitive, point: Point) -> float:
@@ -181,11 +188,11 @@ class Arc:
         return (self.center[0] + self.radius * math.cos(angle),
                 self.center[1] + self.radius * math.sin(angle))
 
-    @property
+    @functools.cached_property
     def start(self) -> Point:
         return self.at(self.start_angle)
 
-    @property
+    @functools.cached_property
     def end(self) -> Point:
         return self.at(self.end_angle)
 
@@ -239,42 +246,54 @@ class Arc:
         return abs(self.sweep) * self.radius
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Polyline:
     """A curve sampled finely enough by its builder (chord error below the part tolerance).
 
-    ``chord_error`` records the largest deviation between the exact curve and its chords that
-    the builder measured. [mm]
+    ``array`` holds the vertices, (k, 2), as a read-only copy; ``chord_error`` records the
+    largest deviation between the exact curve and its chords that the builder measured. Equal
+    when the vertices, the chord error and the label are. [mm]
     """
 
-    vertices: tuple[Point, ...]
+    array: NDArray[np.float64]
     chord_error: float = 0.0
     label: str = ""
     kind = "polyline"
 
+    def __post_init__(self) -> None:
+        arr = np.array(self.array, dtype=float)
+        if arr.ndim != 2 or arr.shape[1] != 2 or arr.shape[0] < 2:
+            raise GeometryError(f"a polyline needs (k >= 2, 2) vertices, got the shape "
+                                f"{arr.shape}")
+        arr.flags.writeable = False
+        object.__setattr__(self, "array", arr)
+
     @classmethod
     def from_array(cls, p: NDArray[np.float64], chord_error: float = 0.0,
                    label: str = "") -> Polyline:
-        arr = np.array(p, dtype=float)
-        out = cls(tuple(zip(*arr.T.tolist(), strict=True)), chord_error, label)
-        arr.flags.writeable = False
-        out.__dict__["array"] = arr  # the cached_property below, already known
-        return out
+        return cls(p, chord_error, label)
 
     @functools.cached_property
-    def array(self) -> NDArray[np.float64]:
-        """The vertices as a read-only (k, 2) array (computed once). [mm]"""
-        arr = np.asarray(self.vertices, dtype=float)
-        arr.flags.writeable = False
-        return arr
+    def vertices(self) -> tuple[Point, ...]:
+        """The vertices as (x, y) tuples (made once, when asked: the exporters). [mm]"""
+        return tuple(zip(*self.array.T.tolist(), strict=True))
 
-    @property
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, Polyline):
+            return NotImplemented
+        return (self.chord_error, self.label) == (other.chord_error, other.label) \
+            and bool(np.array_equal(self.array, other.array))
+
+    def __hash__(self) -> int:
+        return hash((self.array.shape, self.chord_error, self.label))
+
+    @functools.cached_property
     def start(self) -> Point:
-        return self.vertices[0]
+        return float(self.array[0, 0]), float(self.array[0, 1])
 
-    @property
+    @functools.cached_property
     def end(self) -> Point:
-        return self.vertices[-1]
+        return float(self.array[-1, 0]), float(self.array[-1, 1])
 
     def points(self, tol: float) -> NDArray[np.float64]:
         return self.array.copy()

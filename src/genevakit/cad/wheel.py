@@ -50,7 +50,7 @@ from .geometry import (
     chained,
     circle,
     distance_to,
-    invariant_integrals,
+    invariant_pair,
 )
 from .parameters import ResolvedParameters, round_down_mm
 from .sampling import CurveFn, sample_curve
@@ -249,8 +249,8 @@ def _to_rim(half: list[Primitive], rim: float, program: MotionProgram, design: G
 class _Pitch:
     """One pitch of the wheel's outline and the values it was built from. [mm, rad]"""
 
-    unit: tuple[Primitive, ...]  #: counter-clockwise chain, mouth of slot 0 to that of slot 1
     half: tuple[Primitive, ...]  #: +y half of slot 0, bottom to mouth corner
+    rims: tuple[Arc, Arc]  #: the rim lands before and after the locking arc
     rim: float
     center: NDArray[np.float64]  #: locking arc centre
     lock_r: float
@@ -262,6 +262,23 @@ class _Pitch:
     flank_err: float
     flank_range: tuple[float, float] | None  #: s = -alpha of the curved flank, None: straight
 
+    @functools.cached_property
+    def unit(self) -> tuple[Primitive, ...]:
+        """The counter-clockwise chain from the mouth of slot 0 to that of slot 1: the -y half
+        (mirrored), the +y half, rim, locking arc, rim; degenerate primitives dropped, the
+        bottom's quarter circles and collinear lines joined."""
+        unit = [*_mirror_chain(list(self.half)), *self.half, self.rims[0], self.lock_arc,
+                self.rims[1]]
+        return tuple(_merge_lines(_merge_arcs(list(chained(unit)))))
+
+    def chain_points(self, tol: float) -> NDArray[np.float64]:
+        """The vertices of :attr:`unit` (arcs at the chord tolerance ``tol``, polylines as
+        sampled), without building it: the +y half's points mirrored and reversed, the half's,
+        the arcs'. (k, 2) [mm]"""
+        half = np.concatenate([it.points(tol)[:-1] for it in self.half]
+                              + [np.array([self.half[-1].end])])
+        arcs = [it.points(tol)[1:] for it in (self.rims[0], self.lock_arc, self.rims[1])]
+        return np.concatenate([half[:0:-1] * np.array([1.0, -1.0]), half, *arcs])
 
 def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters,
            tol: float | None = None) -> _Pitch:
@@ -280,14 +297,12 @@ def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters
     curved = any(isinstance(it, Polyline) and it.label == "flank" for it in half)
     flank_err = max([it.chord_error for it in half if isinstance(it, Polyline)], default=0.0)
     corner = np.asarray(half[-1].end)
-    drawn = [it.points(prm.chord_tolerance_mm) for it in half]  # as drawn
-    pts = np.concatenate(drawn)
-    polar = np.arctan2(pts[:, 1], pts[:, 0])
-    if polar.max() >= math.pi / z:
+    polar = max(_max_polar_angle(it) for it in half)
+    if polar >= math.pi / z:
         raise ParameterError(
             "slot_bottom_extension_mm", prm.slot_bottom_extension_mm,
             f"a shallower slot: neighbouring slots merge (slot edge at "
-            f"{math.degrees(polar.max()):.3f} deg from its axis, half pitch {180.0 / z:.3f} deg)")
+            f"{math.degrees(polar):.3f} deg from its axis, half pitch {180.0 / z:.3f} deg)")
     # locking arc between slot 0 and slot 1
     half_pitch = math.pi / z
     center = np.array([a * math.cos(half_pitch), a * math.sin(half_pitch)])
@@ -333,13 +348,8 @@ def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters
     lock_arc = Arc((cx, cy), lock_r, th1, sweep)
     pitch = 2.0 * math.pi / z
     corner1_ang = pitch - corner_ang  # -y mouth corner of slot 1
-    unit: list[Primitive] = [
-        *_mirror_chain(half), *half,
-        Arc((0.0, 0.0), rim, corner_ang, p1_ang - corner_ang),
-        lock_arc,
-        Arc((0.0, 0.0), rim, half_pitch + phi, corner1_ang - (half_pitch + phi)),
-    ]
-    unit = _merge_lines(_merge_arcs(list(chained(unit))))
+    rims = (Arc((0.0, 0.0), rim, corner_ang, p1_ang - corner_ang),
+            Arc((0.0, 0.0), rim, half_pitch + phi, corner1_ang - (half_pitch + phi)))
     depth = half[0].start[0]
     if prm.bore_diameter_mm is None:
         bore = round_down_mm(0.5 * depth)
@@ -349,8 +359,33 @@ def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters
     if 0.5 * bore >= hub:
         raise ParameterError("bore_diameter_mm", bore,
                              f"a diameter below {2 * hub:.4g} mm (the bore would cut the slots)")
-    return _Pitch(tuple(unit), tuple(half), rim, center, lock_r, disc_r, lock_arc, d_slot,
+    return _Pitch(tuple(half), rims, rim, center, lock_r, disc_r, lock_arc, d_slot,
                   depth, bore, flank_err, (design.alpha_p, s_end) if curved else None)
+
+
+def _max_polar_angle(item: Primitive) -> float:
+    """Largest polar angle atan2(y, x) on a primitive of the slot (in the half plane x > 0):
+    at an end of a line (the angle is monotone along it); at an end of an arc or where the
+    ray from the origin touches its circle (the angle's rate x y' - y x' = R^2 + R c . (cos
+    t, sin t) vanishes); at the vertices of a polyline (as drawn). [rad]"""
+    if isinstance(item, Polyline):
+        p = item.array
+        return float(np.arctan2(p[:, 1], p[:, 0]).max())
+    ends = (item.start, item.end)
+    best = max(math.atan2(y, x) for x, y in ends)
+    if isinstance(item, Arc):
+        cx, cy = item.center
+        rc = math.hypot(cx, cy)
+        if item.radius < rc:  # the origin is outside the circle: two tangent points
+            base = math.atan2(cy, cx)
+            turn = math.acos(-item.radius / rc)
+            lo, hi = sorted((item.start_angle, item.end_angle))
+            for t in (base + turn, base - turn):
+                t = lo + (t - lo) % (2.0 * math.pi)  # the turn of t at or after lo
+                if t <= hi:
+                    x, y = item.at(t)
+                    best = max(best, math.atan2(y, x))
+    return best
 
 
 def _nearest_on_flank(program: MotionProgram, s0: float, s1: float,
@@ -398,9 +433,9 @@ TOPOLOGY_ARC_TOLERANCE_MM = 0.01
 
 
 def _flank_invariants(program: MotionProgram, s0: float, s1: float,
-                      nodes: int = FLANK_NODES) -> NDArray[np.float64]:
+                      nodes: int = FLANK_NODES) -> tuple[float, float]:
     """[A, J] contribution of the exact curved flank fn(-s), s from s0 to s1, by the
-    rotation-invariant forms of :func:`genevakit.cad.geometry.invariant_integrals`: x(s) and
+    rotation-invariant forms of :func:`genevakit.cad.geometry.invariant_pair`: x(s) and
     y(s) interpolated at Chebyshev points and differentiated as the interpolant, integrated by
     Gauss-Legendre. [mm^2, mm^4]"""
     _, value, slope, w = _quadrature_matrices(nodes)
@@ -408,7 +443,7 @@ def _flank_invariants(program: MotionProgram, s0: float, s1: float,
     px, py = value @ pts[:, 0], value @ pts[:, 1]
     dx, dy = slope @ pts[:, 0], slope @ pts[:, 1]
     form = (px * dy - py * dx) * w  # x dy - y dx, in the variable u (its scale cancels)
-    return np.array([0.5 * form.sum(), 0.25 * ((px * px + py * py) * form).sum()])
+    return float(0.5 * form.sum()), float(0.25 * ((px * px + py * py) * form).sum())
 
 
 @functools.lru_cache(maxsize=4)
@@ -434,7 +469,7 @@ def wheel_integrals(design: GenevaDesign, program: MotionProgram,
                     prm: ResolvedParameters) -> NDArray[np.float64]:
     """[A, J] of the wheel's region (area, polar moment of area about the axis) without
     drawing the whole wheel: z times one pitch by the rotation-invariant forms
-    (:func:`genevakit.cad.geometry.invariant_integrals`), minus the bore. [mm^2, mm^4]
+    (:func:`genevakit.cad.geometry.invariant_pair`), minus the bore. [mm^2, mm^4]
 
     The outline of :func:`build_wheel`, with its curved flanks integrated exactly (spectral
     quadrature of the curve) rather than along the drawing's chords, which cut off up to the
@@ -445,28 +480,35 @@ def wheel_integrals(design: GenevaDesign, program: MotionProgram,
     """
     pitch = _pitch(design, program, prm, 0.0)  # the flank at TOPOLOGY_POINTS
     tol = max(prm.chord_tolerance_mm, TOPOLOGY_ARC_TOLERANCE_MM)  # arcs, for the topology
-    chain = LineString(np.concatenate([(it.array if isinstance(it, Polyline)
-                                        else it.points(tol))[:-1] for it in pitch.unit]
-                                      + [[pitch.unit[-1].end]]))
-    if not chain.is_simple:  # the rest of the outline repeats it within its own pitch
+    if not LineString(pitch.chain_points(tol)).is_simple:  # the other pitches repeat it
         pitch = _pitch(design, program, prm)  # at the drawing's tolerance before giving up
-        chain = LineString(np.concatenate([it.points(prm.chord_tolerance_mm)[:-1]
-                                           for it in pitch.unit] + [[pitch.unit[-1].end]]))
-        if not chain.is_simple:
+        if not LineString(pitch.chain_points(prm.chord_tolerance_mm)).is_simple:
             raise GeometryError("the wheel outline is not simple: one pitch of it crosses "
                                 "itself")
-    # lines and arcs exactly; each sampled flank (the +y one and its mirror, whose
-    # contributions are equal) by the exact curve's quadrature instead of its chords
-    flanks = [it for it in pitch.unit if isinstance(it, Polyline) and it.label == "flank"]
-    rest = [it for it in pitch.unit if not (isinstance(it, Polyline) and it.label == "flank")]
-    total = np.sum([invariant_integrals(it) for it in rest], axis=0)
-    if flanks:
-        assert pitch.flank_range is not None
-        total = total + len(flanks) * _flank_invariants(program, *pitch.flank_range)
-    total = design.slots * total
+    # lines and arcs exactly, the -y half (mirrored and reversed: the same values) as the +y
+    # half; the sampled flank by the exact curve's quadrature instead of its chords
+    area = polar = 0.0
+    for it in pitch.half:
+        if not (isinstance(it, Polyline) and it.label == "flank"):
+            da, dj = invariant_pair(it)
+            area += 2.0 * da
+            polar += 2.0 * dj
+    if pitch.flank_range is not None:
+        fa, fj = _flank_invariants(program, *pitch.flank_range)
+        area += 2.0 * fa
+        polar += 2.0 * fj
+    for it in (pitch.rims[0], pitch.lock_arc, pitch.rims[1]):
+        da, dj = invariant_pair(it)
+        area += da
+        polar += dj
+    area *= design.slots
+    polar *= design.slots
     for hole in _bore(pitch.bore):
-        total = total + np.sum([invariant_integrals(it) for it in hole.items], axis=0)
-    return np.asarray(total, dtype=float)
+        for it in hole.items:
+            da, dj = invariant_pair(it)
+            area += da
+            polar += dj
+    return np.array([area, polar])
 
 
 def build_wheel(design: GenevaDesign, program: MotionProgram,
