@@ -167,3 +167,42 @@ def test_distance_to_an_arc_and_a_line(cx, cy, r, start, sweep, px, py):
         ref = float(shapely.distance(shapely.Point(px, py), LineString(pts)))
         got = distance_to(item, (px, py))
         assert abs(got - ref) <= (1.1e-7 if item is arc else 1e-9)
+
+
+@settings(deadline=None, max_examples=80)
+@given(cx=st.floats(1.0, 200.0), cy=st.floats(-60.0, 60.0), r=st.floats(0.5, 40.0),
+       start=st.floats(-7, 7), sweep=st.floats(-6.28, 6.28).filter(lambda s: abs(s) > 1e-3))
+def test_largest_polar_angle_of_an_arc_against_dense_samples(cx, cy, r, start, sweep):
+    # the slot-merging check's exact largest polar angle (ends, or where the ray from the
+    # origin touches the circle) against 200001 points of the arc: never below the samples'
+    # maximum, above it by no more than the samples' spacing can hide
+    from genevakit.cad.wheel import _max_polar_angle
+
+    if math.hypot(cx, cy) <= r + 0.1:  # the slot's primitives keep the origin outside
+        return
+    arc = Arc((cx, cy), r, start, sweep)
+    t = start + sweep * np.linspace(0.0, 1.0, 200001)
+    ref = float(np.arctan2(cy + r * np.sin(t), cx + r * np.cos(t)).max())
+    got = _max_polar_angle(arc)
+    assert ref - 1e-12 <= got <= ref + (abs(sweep) / 200000) ** 2 * r / math.hypot(cx, cy)
+
+
+def test_polyline_vertices_equality_and_a_read_only_copy() -> None:
+    from genevakit.cad.geometry import Polyline
+
+    p = np.array([[0.0, 0.0], [1.0, 0.5], [2.0, 2.0]])
+    a = Polyline.from_array(p, 1e-4, "flank")
+    p[1, 1] = 9.0  # the polyline keeps its own copy
+    assert a.vertices == ((0.0, 0.0), (1.0, 0.5), (2.0, 2.0))
+    assert a.start == (0.0, 0.0) and a.end == (2.0, 2.0)
+    assert all(type(v) is float for xy in a.vertices for v in xy)
+    with pytest.raises(ValueError):
+        a.array[0, 0] = 1.0
+    b = Polyline.from_array(a.vertices, 1e-4, "flank")
+    assert a == b and hash(a) == hash(b) and len({a, b}) == 1
+    assert a != Polyline.from_array(a.vertices, 1e-4, "other")
+    assert a.reversed().reversed() == a and a.mirrored_y().mirrored_y() == a
+    from genevakit.cad.geometry import GeometryError
+
+    with pytest.raises(GeometryError, match="shape"):
+        Polyline.from_array(np.zeros((1, 2)))
