@@ -112,3 +112,28 @@ def test_compiled_flank_points_are_the_offset_of_the_flank_path(d: GenevaDesign,
             want = flank_path(p, al).offset(design.r + 0.5 * design.e)
             got = flank_points(p, al)
             np.testing.assert_allclose(got, want, rtol=0, atol=1e-14 * design.a)
+
+
+@given(designs())
+def test_entry_path_side_finds_the_path_minimum(d: GenevaDesign) -> None:
+    # the side test's smallest offset (sampled minima refined on the exact path) against
+    # 200001 points of the curved entry section: at or below their minimum, and a point of
+    # the path (its y at the reported crank angle)
+    from genevakit.contour import entry_path_side
+    from genevakit.errors import GenevaError
+    from genevakit.program import CombinedProgram
+
+    try:
+        prog = CombinedProgram(d)
+    except GenevaError:
+        return
+    if not prog.curved:
+        return
+    side = entry_path_side(prog, pin_path(prog, np.linspace(-d.alpha0, d.alpha0, 361)))
+    dense = pin_path(prog, np.linspace(-d.alpha0, -d.alpha_p, 200001)[:-1]).xy[0, 1]
+    assert side.min_offset_m <= dense.min() + 1e-13 * d.a
+    at = pin_path(prog, np.array([side.alpha_rad])).xy[0, 1, 0]
+    assert side.min_offset_m == pytest.approx(at, abs=1e-15 * d.a)
+    assert -d.alpha0 <= side.alpha_rad < -d.alpha_p
+    # the largest offset is the samples' (a detail of the report, not refined)
+    assert side.max_offset_m >= dense.max() - 1e-2 * (dense.max() - dense.min()) - 1e-15

@@ -228,3 +228,37 @@ def test_nominal_force_through_the_pressure_angle(kind, design, resisting, inert
         ref = np.abs(torque) / (geo.rho * np.cos(geo.pressure_angle))
     ref = np.where(np.isfinite(ref), ref, 0.0)
     assert force == pytest.approx(ref.max(), rel=1e-9)
+
+
+@pytest.mark.parametrize("kind", ["classic", "combined"])
+@given(design=__import__("strategies").designs(), inertia=st.floats(0.01, 5.0),
+       viscous=st.floats(0.0, 20.0))
+def test_nominal_motion_against_the_program_and_the_path(kind, design, inertia, viscous):
+    # the set-up's one compiled pass against the program's MotionState and the PathGeometry
+    # on the same crank angles: the peak wheel speed, the entry angle, the path's offsets,
+    # and the largest load with the viscous torque (numpy's argmax, the first of equals)
+    import numpy as np
+
+    from genevakit.contour import pin_path
+    from genevakit.dynamics.nominal import nominal_motion
+    from genevakit.errors import GenevaError
+
+    try:
+        program = make_program(design, kind)
+        program.derivatives(np.array([0.0]))
+    except GenevaError:
+        return
+    nom = nominal_motion(design, program, inertia, viscous, 3.0, 181)
+    alpha = np.linspace(-design.alpha0, design.alpha0, 181)
+    st_ = program.at_crank_angle(alpha)
+    geo = pin_path(program, alpha)
+    assert np.array_equal(nom.alpha, alpha)
+    assert nom.peak_omega2_rad_s == pytest.approx(np.abs(st_.omega2).max(), rel=1e-14)
+    assert nom.beta_entry_rad == pytest.approx(st_.beta[0], rel=1e-14, abs=1e-15)
+    assert np.allclose(nom.path_y_m, geo.xy[0, 1], rtol=0.0, atol=1e-14 * design.a)
+    torque = inertia * st_.eps2 + viscous * st_.omega2 + 3.0 * np.sign(st_.omega2)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ref = np.abs(torque) / np.abs((geo.tangent * geo.xy[0]).sum(axis=0))
+    ref = np.where(np.isfinite(ref), ref, 0.0)
+    assert nom.force_N == pytest.approx(ref.max(), rel=1e-12)
+    assert ref[alpha == nom.alpha_rad][0] == pytest.approx(ref.max(), rel=1e-12)

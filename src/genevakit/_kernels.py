@@ -40,7 +40,7 @@ _PACKAGE = Path(__file__).resolve().parent
 #: The modules that hold numba kernels (relative to the package).
 KERNEL_MODULES = ("classic.py", "pin_path.py", "distance.py", "dynamics/contact.py",
                   "dynamics/friction.py", "dynamics/slot.py", "dynamics/model.py",
-                  "dynamics/solver.py", "dynamics/dense.py")
+                  "dynamics/nominal.py", "dynamics/solver.py", "dynamics/dense.py")
 
 #: What else decides the built module: the export list below and the build script.
 _AOT_INPUTS = ("_kernels.py", "_aot_build.py")
@@ -57,6 +57,7 @@ EXPORTS: dict[str, dict[str, tuple[str, ...]]] = {
         "derivatives_1d": (A1, F),
     },
     "genevakit.pin_path": {
+        "program_derivative": (F, F, F, F, B, A2),
         "program_derivatives": (A1, F, F, F, B, A2),
         "law_derivative": (A2, F),
         "law_derivatives": (A2, A1),
@@ -65,6 +66,7 @@ EXPORTS: dict[str, dict[str, tuple[str, ...]]] = {
         "path_point3_sc": (F, F, F, F, F, F, B, A2),
         "path_points": (A1, F, F, F, B, A2),
         "lateral_minimum": (F, F, F, F, F, A2),
+        "entry_side_extremes": (A1, A1, F, F, F, A2),
         "shifted_point": (F, F, F, F, F, F, F, F, F, F, F, F),
         "flank_path_points": (A1, F, F, F, B, A2, A2),
         "flank_points_xy": (A1, F, F, F, B, A2, B, A2, F),
@@ -92,6 +94,9 @@ EXPORTS: dict[str, dict[str, tuple[str, ...]]] = {
     },
     "genevakit.dynamics.model": {
         "rhs": (F, A1, F, A1, A2, A1, A1),
+    },
+    "genevakit.dynamics.nominal": {
+        "nominal_scan": (A1, F, F, F, F, F, B, B, A2, F, F, F, F, A1),
     },
     "genevakit.dynamics.solver": {
         "integrate": (A1, A2, A1, A1, F, F, B, A1, F, F, I, I, F, A1, A2, A2, A3),

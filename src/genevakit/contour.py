@@ -32,7 +32,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .entry_gap import designed_gap
 from .errors import ParameterError
-from .pin_path import flank_path_points, flank_points_xy, lateral_minimum, path_points
+from .pin_path import entry_side_extremes, flank_path_points, flank_points_xy, path_points
 from .program import MotionProgram
 from .units import MM_PER_M
 
@@ -296,28 +296,27 @@ class EntryPathSide:
 
 
 def entry_path_side(program: MotionProgram, geometry: PathGeometry) -> EntryPathSide:
-    """The one test of the entry path's side, from a path sampled over the entry section.
+    """The one test of the entry path's side, from a path sampled over the entry section
+    (:func:`entry_path_side_at` on its crank angles and lateral offsets)."""
+    return entry_path_side_at(program, geometry.alpha, geometry.xy[0, 1])
+
+
+def entry_path_side_at(program: MotionProgram, alpha: NDArray[np.float64],
+                       y: NDArray[np.float64]) -> EntryPathSide:
+    """The entry path's side from its lateral offsets y [m] at crank angles alpha [rad]
+    (increasing; samples beyond the curved entry section are ignored).
 
     Every local minimum of the samples is refined by a golden-section search between its
-    neighbours on the exact path (:func:`genevakit.pin_path.lateral_minimum`), so the true
-    extreme is reported, not the nearest sample.
+    neighbours on the exact path (:func:`genevakit.pin_path.entry_side_extremes`), so the
+    true extreme is reported, not the nearest sample.
     """
     d = program.design
     tol = PATH_SIDE_TOLERANCE * d.a
-    curved = geometry.alpha < -d.alpha_p
-    if not (program.curved and curved.any()):
+    if not program.curved:
         return EntryPathSide(0.0, -d.alpha_p, 0.0, tol)
-    al = geometry.alpha[curved]
-    y = geometry.xy[0, 1][curved]
-    i_min = int(np.argmin(y))
-    best_a, best_y = float(al[i_min]), float(y[i_min])
-    padded = np.concatenate([[np.inf], y, [np.inf]])
-    minima = np.flatnonzero((padded[1:-1] <= padded[:-2]) & (padded[1:-1] <= padded[2:]))
-    for i in minima.tolist():
-        lo, hi = float(al[max(i - 1, 0)]), float(al[min(i + 1, al.size - 1)])
-        if hi <= lo:
-            continue
-        a_min, y_min = lateral_minimum(lo, hi, d.a, d.b, d.alpha_p, program.path_table)
-        if y_min < best_y:
-            best_a, best_y = a_min, y_min
-    return EntryPathSide(best_y, best_a, float(y.max()), tol)
+    best_y, best_a, top, m = entry_side_extremes(
+        np.ascontiguousarray(alpha, dtype=float), np.ascontiguousarray(y, dtype=float), d.a,
+        d.b, d.alpha_p, program.path_table)
+    if m == 0:
+        return EntryPathSide(0.0, -d.alpha_p, 0.0, tol)
+    return EntryPathSide(best_y, best_a, top, tol)

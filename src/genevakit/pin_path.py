@@ -103,33 +103,40 @@ def law_derivatives(table: np.ndarray, alpha: np.ndarray) -> np.ndarray:
 
 
 @njit(cache=True)
-def program_derivatives(alpha: np.ndarray, lam: float, alpha0: float, alpha_p: float,
-                        curved: bool, table: np.ndarray) -> np.ndarray:
-    """The motion program's beta^(k), k = 0..4, at crank angles alpha (1-D); shape (5, n).
-    [rad/rad^k]
+def program_derivative(alpha: float, lam: float, alpha0: float, alpha_p: float, curved: bool,
+                       table: np.ndarray) -> tuple[float, float, float, float, float]:
+    """The motion program's beta^(k), k = 0..4, at one crank angle. [rad/rad^k]
 
     The classic law (:mod:`genevakit.classic`) on the straight section |alpha| <= alpha_p
     (everywhere when not ``curved``), the law table on the entry section, its point mirror
     beta(alpha) = -P(-alpha) on the exit section (d^k beta = (-1)^(k+1) P^(k)(-alpha)); beyond
     the engagement (|alpha| > alpha0) the wheel rests at its end angle (derivatives 0).
     """
+    al = alpha
+    rest = abs(al) > alpha0
+    if rest:  # held at the end angle, beta(+-alpha0)
+        al = alpha0 if al > 0.0 else -alpha0
+    if curved and al < -alpha_p:
+        d0, d1, d2, d3, d4 = law_derivative(table, al)
+    elif curved and al > alpha_p:
+        d0, d1, d2, d3, d4 = law_derivative(table, -al)
+        d0, d2, d4 = -d0, -d2, -d4
+    else:
+        d0, d1, d2, d3, d4 = classic_derivative(al, lam)
+    if rest:
+        d1 = d2 = d3 = d4 = 0.0
+    return d0, d1, d2, d3, d4
+
+
+@njit(cache=True)
+def program_derivatives(alpha: np.ndarray, lam: float, alpha0: float, alpha_p: float,
+                        curved: bool, table: np.ndarray) -> np.ndarray:
+    """:func:`program_derivative` at crank angles alpha (1-D); shape (5, n). [rad/rad^k]"""
     n = alpha.shape[0]
     out = np.empty((MAX_ORDER + 1, n))
     for i in range(n):
-        al = alpha[i]
-        rest = abs(al) > alpha0
-        if rest:  # held at the end angle, beta(+-alpha0)
-            al = alpha0 if al > 0.0 else -alpha0
-        if curved and al < -alpha_p:
-            d0, d1, d2, d3, d4 = law_derivative(table, al)
-        elif curved and al > alpha_p:
-            d0, d1, d2, d3, d4 = law_derivative(table, -al)
-            d0, d2, d4 = -d0, -d2, -d4
-        else:
-            d0, d1, d2, d3, d4 = classic_derivative(al, lam)
-        if rest:
-            d1 = d2 = d3 = d4 = 0.0
-        out[0, i], out[1, i], out[2, i], out[3, i], out[4, i] = d0, d1, d2, d3, d4
+        out[0, i], out[1, i], out[2, i], out[3, i], out[4, i] = program_derivative(
+            alpha[i], lam, alpha0, alpha_p, curved, table)
     return out
 
 
@@ -425,3 +432,49 @@ def lateral_minimum(lo: float, hi: float, a: float, b: float, alpha_p: float,
     if fc <= fd:
         return c, fc
     return d, fd
+
+
+@njit(cache=True)
+def entry_side_extremes(alpha: np.ndarray, y: np.ndarray, a: float, b: float,
+                        alpha_p: float, table: np.ndarray) -> tuple[float, float, float, int]:
+    """(smallest y [m], its crank angle [rad], largest y [m], number of samples) of the pin
+    path sampled at increasing crank angles ``alpha`` with lateral offsets ``y``, over the
+    curved entry section alpha < -alpha_p only: every local minimum of those samples (ends
+    included, ties count) refined by :func:`lateral_minimum` between its neighbours -- the
+    last one's bracket out to the junction alpha = -alpha_p, where the section ends -- the
+    smallest sample where no refinement is lower. (nan, -alpha_p, nan, 0) without samples.
+    """
+    n = alpha.shape[0]
+    idx = np.empty(n, dtype=np.int64)
+    m = 0
+    for i in range(n):
+        if alpha[i] < -alpha_p:
+            idx[m] = i
+            m += 1
+    if m == 0:
+        return np.nan, -alpha_p, np.nan, 0
+    best_y = y[idx[0]]
+    best_a = alpha[idx[0]]
+    top = best_y
+    for j in range(m):
+        v = y[idx[j]]
+        top = max(top, v)
+        if v < best_y:  # the first smallest sample (numpy's argmin)
+            best_y = v
+            best_a = alpha[idx[j]]
+    for j in range(m):
+        v = y[idx[j]]
+        left = y[idx[j - 1]] if j > 0 else np.inf
+        right = y[idx[j + 1]] if j + 1 < m else np.inf
+        if not (v <= left and v <= right):
+            continue
+        lo = alpha[idx[max(j - 1, 0)]]
+        # the last sample's bracket reaches the junction, where the section ends between it
+        # and the first straight sample
+        hi = alpha[idx[j + 1]] if j + 1 < m else -alpha_p
+        if hi <= lo:
+            continue
+        a_min, y_min = lateral_minimum(lo, hi, a, b, alpha_p, table)
+        if y_min < best_y:
+            best_a, best_y = a_min, y_min
+    return best_y, best_a, top, m

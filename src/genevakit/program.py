@@ -126,12 +126,12 @@ class MotionProgram:
         al = np.asarray(alpha, dtype=float)
         d = self.design
         flat = program_derivatives(np.ascontiguousarray(al.reshape(-1)), float(d.lam),
-                                   float(d.alpha0), float(d.alpha_p), self._uses_table,
+                                   float(d.alpha0), float(d.alpha_p), self.uses_table,
                                    self.path_table)
         return flat.reshape((ORDER + 1, *al.shape))
 
     @property
-    def _uses_table(self) -> bool:
+    def uses_table(self) -> bool:
         """Whether beyond |alpha| = alpha_p the law table holds the motion."""
         return False
 
@@ -205,7 +205,7 @@ class CombinedProgram(MotionProgram):
         return self._shift
 
     @property
-    def _uses_table(self) -> bool:
+    def uses_table(self) -> bool:
         return self.curved
 
 

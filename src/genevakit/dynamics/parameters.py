@@ -58,6 +58,7 @@ from ..material import PLATE_THICKNESS_MM, STEEL_DENSITY_KG_M3
 from ..units import M_PER_MM, MM_PER_M
 from ..validation import choice
 from ..validation import number as _number
+from .nominal import NOMINAL_SAMPLES, nominal_motion
 
 #: Contact models: name -> (kernel id, description).
 CONTACT_MODELS: Mapping[str, tuple[int, str]] = {
@@ -393,35 +394,18 @@ class DynamicsParameters:
 
 
 def nominal_contact_force(design: GenevaDesign, program: Any, params: DynamicsParameters,
-                          total_inertia_kg_m2: float, n: int = 361, *, state: Any = None,
-                          geometry: Any = None) -> tuple[float, float]:
+                          total_inertia_kg_m2: float,
+                          n: int = NOMINAL_SAMPLES) -> tuple[float, float]:
     """Largest normal force needed to drive the design's own motion, and where. [N], [rad]
 
-    F = |(J + J_load) eps2 + resisting torque| / (rho cos(pressure angle)) along the motion
-    program (no clearance, no friction): the load the contact carries in steady running.
-    ``total_inertia_kg_m2``: J + J_load of the run. ``state`` / ``geometry``: the program's
-    MotionState and PathGeometry at n crank angles spread over the engagement, if already
-    computed.
+    F = |(J + J_load) eps2 + c_v omega2 + T0 sign(omega2)| / (rho cos(pressure angle)) along
+    the motion program at n crank angles (no clearance, no friction,
+    :func:`genevakit.dynamics.nominal.nominal_motion`): the load the contact carries in
+    steady running. ``total_inertia_kg_m2``: J + J_load of the run.
     """
-    from ..contour import pin_path
-
-    alpha = np.linspace(-design.alpha0, design.alpha0, n)
-    st = program.at_crank_angle(alpha) if state is None else state
-    alpha = st.alpha
-    torque = total_inertia_kg_m2 * st.eps2 + params.viscous_torque_N_m_s * st.omega2 \
-        + params.total_resisting_torque_N_m * np.sign(st.omega2)
-    geo = pin_path(program, alpha) if geometry is None else geometry
-    # contour.PathGeometry's tangent is undefined (NaN, with a numpy warning) where the
-    # path's first two derivatives vanish together; such isolated points are skipped
-    with np.errstate(invalid="ignore", divide="ignore"):
-        # the lever rho cos(pressure angle) = |n . rho e_circ| = |t . C|: the pin centre C
-        # along the path's unit tangent t (n = t turned by -90 deg, rho e_circ = C turned by
-        # +90 deg), without the angles
-        lever = np.abs((geo.tangent * geo.xy[0]).sum(axis=0))
-        force = np.abs(torque) / lever
-    force = np.where(np.isfinite(force), force, 0.0)
-    i = int(np.argmax(force))
-    return float(force[i]), float(alpha[i])
+    nominal = nominal_motion(design, program, total_inertia_kg_m2,
+                             params.viscous_torque_N_m_s, params.total_resisting_torque_N_m, n)
+    return nominal.force_N, nominal.alpha_rad
 
 
 def check_parameters(design: GenevaDesign, program: Any, params: DynamicsParameters,

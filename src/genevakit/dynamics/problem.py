@@ -12,16 +12,18 @@ from typing import Any
 
 import numpy as np
 
-from ..contour import entry_path_side, pin_path
+from ..contour import entry_path_side_at
 from ..design import GenevaDesign
 from ..errors import SynthesisError
 from ..program import MotionProgram
 from ..units import MM_PER_M
 from . import model as m
-from .parameters import DynamicsParameters, WheelInertia, nominal_contact_force
+from .nominal import nominal_motion
+from .parameters import DynamicsParameters, WheelInertia
 from .slot import mouth_corner, path_depth
 
-#: Crank-angle samples of the nominal motion and path used for the set-up.
+#: Crank-angle samples of the nominal motion and path used for the set-up
+#: (:mod:`.nominal`).
 SETUP_SAMPLES = 361
 #: Skip the foot-point solve on the far side of a curved section (:data:`.model.FAR_SIDE`);
 #: False reproduces the exact far-flank diagnostics (the motion is the same to the bit).
@@ -45,11 +47,11 @@ class Problem:
         self.total_inertia = self.wheel_inertia + params.load_inertia_kg_m2
         curved = program.curved
         self.table = program.path_table
-        alpha = np.linspace(-d.alpha0, d.alpha0, SETUP_SAMPLES)
-        nominal = program.at_crank_angle(alpha)
-        geometry = pin_path(program, alpha)
+        # the rigid motion's load and scales, and the path's side, in one compiled pass
+        nominal = nominal_motion(d, program, self.total_inertia, params.viscous_torque_N_m_s,
+                                 params.total_resisting_torque_N_m, SETUP_SAMPLES)
         if curved:
-            _check_entry_path(program, geometry)
+            _check_entry_path(program, nominal.alpha, nominal.path_y_m)
         rho_p = math.sqrt(d.a**2 + d.b**2 - 2.0 * d.a * d.b * math.cos(d.alpha_p))
         rho_e = math.sqrt(d.a**2 + d.b**2 - 2.0 * d.a * d.b * math.cos(d.alpha0))
         p = np.zeros(m.N_PARAMS)
@@ -77,14 +79,13 @@ class Problem:
             p[m.P_SHIFT:m.P_SHIFT + shift.shape[1]] = shift[0]
         self.p = p
         self.rho_entry = rho_e
-        self.nominal = nominal_contact_force(d, program, params, self.total_inertia,
-                                             state=nominal, geometry=geometry)
-        self.nominal_force = self.nominal[0]
+        self.nominal = (nominal.force_N, nominal.alpha_rad)
+        self.nominal_force = nominal.force_N
         self.static_depth = params.static_penetration_m(self.nominal_force)
         ref_depth = max(self.static_depth, 1e-9)
         self.onset_tol = 0.01 * ref_depth
         length = max(d.e, ref_depth)
-        self.omega_scale = max(float(np.abs(nominal.omega2).max()), 1e-6)
+        self.omega_scale = max(nominal.peak_omega2_rad_s, 1e-6)
         self.atol = np.array([params.tolerance * length / rho_e,
                               params.tolerance * self.omega_scale])
         #: the pin passes the mouth on exit (alpha = +alpha0) ...
@@ -95,17 +96,18 @@ class Problem:
                                      if params.mouth_corner else 0.0)
         self.h_max = math.radians(params.max_step_deg) / d.omega1
         self.h_min = 1e-13 * self.t_end
-        self.beta_hold = float(nominal.beta[0])  # the program at alpha = -alpha0
+        self.beta_hold = nominal.beta_entry_rad  # the program at alpha = -alpha0
         #: the wheel's state at release: the hold angle plus the locking play's offset
         self.beta_release = self.beta_hold + params.release_angle_rad
         self.omega_release = float(params.release_speed_rad_s)
 
 
-def _check_entry_path(program: MotionProgram, geometry: Any) -> None:
+def _check_entry_path(program: MotionProgram, alpha: np.ndarray, y: np.ndarray) -> None:
     """A combined slot whose entry path crosses the slot axis is not a valid contour (the far
     flank would cut the pin): refused with the same test as the design check
-    ``entry_path_side`` (:func:`genevakit.contour.entry_path_side`)."""
-    side = entry_path_side(program, geometry)
+    ``entry_path_side`` (:func:`genevakit.contour.entry_path_side_at`), from the path's
+    offsets y [m] at crank angles alpha [rad]."""
+    side = entry_path_side_at(program, alpha, y)
     if side.on_driving_side:
         return
     law = getattr(program, "law", None)

@@ -1,0 +1,117 @@
+r"""The nominal motion of a run: the motion program driven rigidly, without clearance (numba).
+
+The dynamics scales its tolerances by this motion and checks its parameters against it
+(:mod:`.problem`, :func:`.parameters.check_parameters`). At each crank angle of a grid over
+the engagement the wheel follows its program, :math:`\omega_2 = \beta'\omega_1`,
+:math:`\varepsilon_2 = \beta''\omega_1^2`, and the contact carries the load
+
+.. math:: F = \frac{|(J + J_L)\,\varepsilon_2 + c_v\,\omega_2 + T_0\,\mathrm{sign}\,\omega_2|}
+                   {|t \cdot C|}
+
+with the pin centre C on its path and the path's unit tangent t: the lever
+:math:`|t \cdot C| = \rho\cos(\text{pressure angle})` (the normal n is t turned by -90 deg,
+the circumferential :math:`\rho e_\varphi` is C turned by +90 deg). Where the path's first
+derivative vanishes (the slot bottom) t is the limit :math:`\mp C''/|C''|`, as
+:attr:`genevakit.contour.PathGeometry.tangent`; where the lever is zero or undefined the point
+does not count. One compiled pass (:func:`nominal_scan`) gives the largest load and where,
+the peak wheel speed, the entry angle and the path's lateral offsets (for the entry-path side
+test, :func:`genevakit.contour.entry_path_side_at`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .._kernels import njit  # the AOT module or numba's JIT: see _kernels
+from ..design import GenevaDesign
+from ..pin_path import path_point, program_derivative
+
+#: Crank-angle samples of the nominal motion over the engagement (0.4 deg apart at the paper's
+#: alpha0 = 72 deg).
+NOMINAL_SAMPLES = 361
+
+
+@njit(cache=True)
+def nominal_scan(alpha: np.ndarray, lam: float, alpha0: float, alpha_p: float, a: float,
+                 b: float, table_motion: bool, curved: bool, table: np.ndarray, omega1: float,
+                 inertia: float, viscous: float, resisting: float,
+                 path_y: np.ndarray) -> tuple[float, float, float, float]:
+    """(largest load F [N], its crank angle [rad], largest |omega2| [rad/s], beta at alpha[0]
+    [rad]) over the crank angles ``alpha``; the path's y at each into ``path_y`` [m].
+
+    ``table_motion``: the law table holds the motion beyond alpha_p (the program's
+    derivatives); ``curved``: the path has a curved section. The first of equal largest loads
+    counts (numpy's argmax).
+    """
+    n = alpha.shape[0]
+    best = -1.0
+    where = alpha[0]
+    w_peak = 0.0
+    beta_first = 0.0
+    w1sq = omega1 ** 2
+    for i in range(n):
+        al = alpha[i]
+        d0, d1, d2, _, _ = program_derivative(al, lam, alpha0, alpha_p, table_motion, table)
+        if i == 0:
+            beta_first = d0
+        w2 = d1 * omega1
+        e2 = d2 * w1sq
+        w_peak = max(w_peak, abs(w2))
+        sign = 1.0 if w2 > 0.0 else (-1.0 if w2 < 0.0 else 0.0)
+        torque = inertia * e2 + viscous * w2 + resisting * sign
+        x, y, x1, y1, x2, y2 = path_point(al, a, b, alpha_p, curved, table)
+        path_y[i] = y
+        n1 = math.hypot(x1, y1)
+        lever = 0.0  # no tangent (C' and C'' vanish together): the point does not count
+        if n1 > 1e-12 * math.hypot(x, y):
+            lever = abs(x1 / n1 * x + y1 / n1 * y)
+        else:  # the slot bottom: the entry-side limit -C''/|C''|, +C''/|C''| beyond
+            n2 = math.hypot(x2, y2)
+            if n2 > 0.0:
+                side = -1.0 if al <= 0.0 else 1.0
+                lever = abs(side * x2 / n2 * x + side * y2 / n2 * y)
+        force = abs(torque) / lever if lever > 0.0 else 0.0
+        if not math.isfinite(force):
+            force = 0.0
+        if force > best:
+            best = force
+            where = al
+    return max(best, 0.0), where, w_peak, beta_first
+
+
+@dataclass(frozen=True, repr=False)
+class NominalMotion:
+    """The nominal load and scales of a run (:func:`nominal_motion`). [SI]"""
+
+    force_N: float  #: largest contact load of the rigid motion [N]
+    alpha_rad: float  #: crank angle where it occurs [rad]
+    peak_omega2_rad_s: float  #: largest wheel speed of the program [rad/s]
+    beta_entry_rad: float  #: the program's wheel angle at pin entry, alpha = -alpha0 [rad]
+    alpha: NDArray[np.float64]  #: the crank angles of the scan [rad]
+    path_y_m: NDArray[np.float64]  #: the pin centre's offset from the slot axis there [m]
+
+    def __repr__(self) -> str:
+        return (f"NominalMotion(force_N={self.force_N:.6g}, alpha_deg="
+                f"{math.degrees(self.alpha_rad):.4g}, peak_omega2_rad_s="
+                f"{self.peak_omega2_rad_s:.6g})")
+
+
+def nominal_motion(design: GenevaDesign, program: Any, total_inertia_kg_m2: float,
+                   viscous_torque_N_m_s: float = 0.0, resisting_torque_N_m: float = 0.0,
+                   n: int = NOMINAL_SAMPLES) -> NominalMotion:
+    """The program's motion driven rigidly at ``n`` crank angles over the engagement, with the
+    wheel and load inertia J + J_L [kg m^2], viscous [N m s] and resisting [N m] torques."""
+    d = design
+    alpha = np.linspace(-d.alpha0, d.alpha0, n)
+    path_y = np.empty(n)
+    force, where, w_peak, beta0 = nominal_scan(
+        alpha, float(d.lam), float(d.alpha0), float(d.alpha_p), float(d.a), float(d.b),
+        bool(program.uses_table), bool(program.curved), program.path_table, float(d.omega1),
+        float(total_inertia_kg_m2), float(viscous_torque_N_m_s), float(resisting_torque_N_m),
+        path_y)
+    return NominalMotion(force, where, w_peak, beta0, alpha, path_y)
