@@ -206,3 +206,4 @@ def test_polyline_vertices_equality_and_a_read_only_copy() -> None:
 
     with pytest.raises(GeometryError, match="shape"):
         Polyline.from_array(np.zeros((1, 2)))
+

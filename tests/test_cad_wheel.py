@@ -268,13 +268,7 @@ def test_nearest_point_of_the_flank_against_a_bounded_minimisation(changes) -> N
     from scipy.optimize import minimize_scalar
 
     from genevakit import Geneva
-    from genevakit.cad.wheel import (
-        FLANK_NODES,
-        _flank_fn,
-        _flank_nodes,
-        _nearest_on_flank,
-        _quadrature_matrices,
-    )
+    from genevakit.cad.wheel import _flank_fn, _lobatto, _nearest_on_flank, _sample_flank
 
     g = Geneva.from_file(Path(__file__).resolve().parents[1] / "examples"
                          / "paper_packinghouse.toml")
@@ -293,9 +287,10 @@ def test_nearest_point_of_the_flank_against_a_bounded_minimisation(changes) -> N
     rand = [fn(np.array([-rng.uniform(s0, s1)]))[0]
             + rng.uniform(0.5, 50.0) * np.array([math.cos(t), math.sin(t)])
             for t in rng.uniform(0.0, 2.0 * math.pi, 12)]
+    # the samples of wheel_integrals (Chebyshev-Lobatto points) and of the drawing
+    lobatto, drawn = (_sample_flank(prog, s0, s1, tol)[0] for tol in (0.0, 1e-3))
     for point in (np.array([a * math.cos(math.pi / z), a * math.sin(math.pi / z)]),
                   np.array([0.5 * a, 0.3 * a]), np.array([2.0 * a, -a]), *out, *near, *rand):
-        got = _nearest_on_flank(prog, s0, s1, point)
 
         def dist(s: float, point: np.ndarray = point) -> float:
             return float(np.hypot(*(fn(np.array([-s]))[0] - point)))
@@ -305,10 +300,33 @@ def test_nearest_point_of_the_flank_against_a_bounded_minimisation(changes) -> N
         want = min(ref.fun, dist(s0), dist(s1))
         # a distance to points of the curve: never below the true one (to the reference's
         # own precision, ~1e-11 mm where the minimum is sharp, a point 0.01 mm away)
-        assert got >= want - 1e-10
-        if want >= 1.0:  # its domain: a point a wall thickness or more from the flank
-            assert got == pytest.approx(want, abs=1e-9)
-    # the quadrature's samples: the flank at its Chebyshev points
-    x = _quadrature_matrices(FLANK_NODES)[0]
-    assert np.array_equal(_flank_nodes(prog, s0, s1, FLANK_NODES),
-                          fn(-(0.5 * (s0 + s1) + 0.5 * (s1 - s0) * x)))
+        for samples in (lobatto, drawn):
+            got = _nearest_on_flank(prog, samples, point)
+            assert got >= want - 1e-10
+            if want >= 1.0:  # its domain: a point a wall thickness or more from the flank
+                assert got == pytest.approx(want, abs=1e-9)
+    # the quadrature's samples: the flank at its Chebyshev-Lobatto points, ends exact
+    x = _lobatto(lobatto.s.size)[0]
+    assert lobatto.lobatto and lobatto.s[0] == s0 and lobatto.s[-1] == s1
+    assert np.allclose(lobatto.s, 0.5 * (s0 + s1) + 0.5 * (s1 - s0) * x, rtol=0, atol=1e-15)
+    assert np.array_equal(lobatto.points, fn(-lobatto.s))
+
+
+@pytest.mark.parametrize("nodes", [17, 65])
+def test_flank_quadrature_on_an_arc_against_its_closed_forms(nodes) -> None:
+    # the spectral quadrature of a sampled curve (Chebyshev-Lobatto points, the interpolant's
+    # derivative, Clenshaw-Curtis) against geometry.invariant_pair's closed forms, on arcs
+    # traversed at a non-uniform speed
+    from genevakit.cad.geometry import Arc, invariant_pair
+    from genevakit.cad.wheel import _flank_invariants_at, _lobatto
+
+    x = _lobatto(nodes)[0]
+    for cx, cy, r, t0, sweep in ((120.0, 40.0, 13.0, 2.0, -1.2), (0.0, 0.0, 80.0, 0.3, 0.5),
+                                 (-30.0, 75.0, 6.5, -1.0, 2.9)):
+        t = t0 + sweep * (0.5 * (x + 1.0) + 0.1 * (1.0 - x * x))  # a smooth warp of [0, 1]
+        pts = np.column_stack([cx + r * np.cos(t), cy + r * np.sin(t)])
+        got = _flank_invariants_at(pts)
+        ref = invariant_pair(Arc((cx, cy), r, t0, sweep))
+        tol = 1e-12 if nodes == 65 else 1e-6
+        assert got[0] == pytest.approx(ref[0], rel=tol, abs=tol * r * r)
+        assert got[1] == pytest.approx(ref[1], rel=tol, abs=tol * r ** 4)

@@ -71,7 +71,7 @@ EXPORTS: dict[str, dict[str, tuple[str, ...]]] = {
         "flank_path_points": (A1, F, F, F, B, A2, A2),
         "flank_points_xy": (A1, F, F, F, B, A2, B, A2, F),
         "flank_point_xy": (F, F, F, F, B, A2, B, A2, F),
-        "nearest_flank_distance": (F, F, F, F, F, F, F, B, A2, B, A2, F, I),
+        "nearest_flank_distance": (A1, A2, F, F, F, F, F, B, A2, B, A2, F),
     },
     "genevakit.distance": {
         "points_to_polyline": (A2, A2, F),

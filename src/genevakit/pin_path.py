@@ -317,42 +317,46 @@ def flank_points_xy(alpha: np.ndarray, a: float, b: float, alpha_p: float, curve
     return out
 
 
-#: Golden-section iterations of :func:`nearest_flank_distance` (the bracket, two grid
+#: Golden-section iterations of :func:`nearest_flank_distance` (the bracket, two sample
 #: intervals, shrinks by 0.618^60 ~ 3e-13).
 NEAREST_ITERATIONS = 60
 
 
 @njit(cache=True)
-def nearest_flank_distance(s0: float, s1: float, qx: float, qy: float, a: float, b: float,
-                           alpha_p: float, curved: bool, table: np.ndarray, shifted: bool,
-                           shift: np.ndarray, distance: float, n: int) -> float:
+def nearest_flank_distance(s: np.ndarray, xy: np.ndarray, qx: float, qy: float, a: float,
+                           b: float, alpha_p: float, curved: bool, table: np.ndarray,
+                           shifted: bool, shift: np.ndarray, distance: float) -> float:
     """Smallest distance from the point Q to the flank of :func:`flank_points_xy` at crank
-    angles alpha = -s, s in [s0, s1]. [m]
+    angles alpha = -s, s over [s[0], s[-1]], given the flank's points ``xy`` (2, n) at the
+    increasing parameters ``s``. [m]
 
-    The exact flank at n evenly spaced s, then golden-section search on the two intervals
-    around the nearest of them (the distance is smooth and, this close to its minimum,
-    unimodal; the search ends at 3e-13 of the bracket, where the distance is stationary to
-    its square); the result is the smallest of every point evaluated, both ends included (a
-    minimum at an end may be flat to third order). Exact for a point that is not nearer
-    the flank than the grid's spacing resolves; else an upper bound.
+    The nearest of the given points, then golden-section search on the two intervals
+    around it (the distance is smooth and, this close to its minimum, unimodal; the search
+    ends at 3e-13 of the bracket, where the distance is stationary to its square); the
+    result is the smallest of every point evaluated, both ends included (a minimum at an end
+    may be flat to third order). Exact for a point that is not nearer the flank than the
+    points' spacing resolves; else an upper bound.
     """
-    ds = (s1 - s0) / (n - 1.0)
+    n = s.shape[0]
     best = np.inf
     kb = 0
-    lo = hi = x1 = x2 = f1 = f2 = 0.0
+    for i in range(n):
+        dist = math.hypot(xy[0, i] - qx, xy[1, i] - qy)
+        if dist < best:
+            best = dist
+            kb = i
+    lo = s[max(kb - 1, 0)]
+    hi = s[min(kb + 1, n - 1)]
+    x1 = hi - 0.6180339887498949 * (hi - lo)
+    x2 = lo + 0.6180339887498949 * (hi - lo)
+    f1 = f2 = 0.0
     new_x1 = True
-    # the grid (it < n), the two golden points, the golden iterations: one loop with one
-    # flank_point_xy call site (inlined wherever it is called)
-    for it in range(n + 2 + NEAREST_ITERATIONS):
-        if it < n:
-            sv = s0 + it * ds if it < n - 1 else s1
-        elif it == n:
-            lo = s0 + max(kb - 1, 0) * ds
-            hi = min(s0 + (kb + 1) * ds, s1)
-            x1 = hi - 0.6180339887498949 * (hi - lo)
-            x2 = lo + 0.6180339887498949 * (hi - lo)
+    # the two golden points, then the golden iterations: one loop with one flank_point_xy
+    # call site (inlined wherever it is called)
+    for it in range(2 + NEAREST_ITERATIONS):
+        if it == 0:
             sv = x1
-        elif it == n + 1:
+        elif it == 1:
             sv = x2
         elif f1 <= f2:
             hi = x2
@@ -370,13 +374,8 @@ def nearest_flank_distance(s0: float, s1: float, qx: float, qy: float, a: float,
             new_x1 = False
         fx, fy = flank_point_xy(-sv, a, b, alpha_p, curved, table, shifted, shift, distance)
         dist = math.hypot(fx - qx, fy - qy)
-        if it < n:
-            if dist < best:
-                best = dist
-                kb = it
-            continue
         best = min(best, dist)
-        if it == n or (it > n + 1 and new_x1):
+        if it == 0 or (it > 1 and new_x1):
             f1 = dist
         else:
             f2 = dist

@@ -188,11 +188,11 @@ class Arc:
         return (self.center[0] + self.radius * math.cos(angle),
                 self.center[1] + self.radius * math.sin(angle))
 
-    @functools.cached_property
+    @property
     def start(self) -> Point:
         return self.at(self.start_angle)
 
-    @functools.cached_property
+    @property
     def end(self) -> Point:
         return self.at(self.end_angle)
 
@@ -287,11 +287,11 @@ class Polyline:
     def __hash__(self) -> int:
         return hash((self.array.shape, self.chord_error, self.label))
 
-    @functools.cached_property
+    @property
     def start(self) -> Point:
         return float(self.array[0, 0]), float(self.array[0, 1])
 
-    @functools.cached_property
+    @property
     def end(self) -> Point:
         return float(self.array[-1, 0]), float(self.array[-1, 1])
 

@@ -151,12 +151,38 @@ def _mirror_chain(items: list[Primitive]) -> list[Primitive]:
     return [it.mirrored_y().reversed() for it in items[::-1]]
 
 
+@dataclass(frozen=True)
+class _FlankSamples:
+    """The exact curved flank fn(-s) at increasing parameters s = -alpha: the drawing's
+    samples, or :func:`wheel_integrals`' Chebyshev-Lobatto points. [rad, mm]"""
+
+    s: NDArray[np.float64]  #: (n,)
+    points: NDArray[np.float64]  #: (n, 2); the polyline's vertices but its first (the junction)
+    lobatto: bool  #: at the FLANK_NODES Chebyshev-Lobatto points of [s[0], s[-1]]
+
+
+def _sample_flank(program: MotionProgram, s0: float, s1: float,
+                  tol: float) -> tuple[_FlankSamples, float]:
+    """The flank from s0 to s1: to the chord tolerance ``tol`` (the drawing), or at the
+    FLANK_NODES Chebyshev-Lobatto points (tol = 0: wheel_integrals). Returns the samples and
+    the chord error (NaN: not measured)."""
+    fn = _flank_fn(program)
+    if tol > 0.0:
+        sv, pts, err = sample_curve(lambda s: fn(-s), s0, s1, tol)
+        return _FlankSamples(np.asarray(sv, dtype=float), pts, False), err
+    x = _lobatto(FLANK_NODES)[0]
+    sv = 0.5 * (s0 + s1) + 0.5 * (s1 - s0) * x
+    sv[0], sv[-1] = s0, s1
+    return _FlankSamples(sv, fn(-sv), True), math.nan
+
+
 def _flank_half(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters,
-                tol: float) -> tuple[list[Primitive], float, float]:
+                tol: float) -> tuple[list[Primitive], float, float, _FlankSamples | None]:
     """+y half of slot 0 without the mouth extension: bottom centre -> mouth (alpha0).
 
-    Returns (primitives, rim radius, flank chord error). A curved flank is the Polyline
-    labelled "flank", sampled from s = alpha_p to s = alpha0 of fn(-s) (:func:`_flank_fn`).
+    Returns (primitives, rim radius, flank chord error, the curved flank's samples or None).
+    A curved flank is the Polyline labelled "flank", sampled from s = alpha_p to s = alpha0
+    of fn(-s) (:func:`_flank_fn`, :func:`_sample_flank`).
     """
     a, b = design.center_distance_mm, float(design.crank_radius_mm)
     r, e = design.pin_radius_mm, design.clearance_mm
@@ -174,37 +200,35 @@ def _flank_half(design: GenevaDesign, program: MotionProgram, prm: ResolvedParam
         items.append(Arc((depth + rb, w - rb), rb, math.pi, -0.5 * math.pi))
     else:
         items.append(Arc((depth + w, 0.0), w, math.pi, -0.5 * math.pi))
-    fn = _flank_fn(program)
     # the flank from the junction (alpha = -alpha_p) out to the mouth (alpha = -alpha0)
-    if tol > 0.0:
-        t, p, err = sample_curve(lambda s: fn(-s), ap, a0, tol)
-    else:  # wheel_integrals' topology outline: evenly spaced points, the integrals are exact
-        p, err = fn(-np.linspace(ap, a0, TOPOLOGY_POINTS)), math.nan
+    samples, err = _sample_flank(program, ap, a0, tol)
+    p = samples.points
     straight = bool(np.all(np.abs(p[:, 1] - w) <= 1e-9 * a))
     junction = (float(p[0, 0]), w)
     items.append(Line((depth + rb, w), junction))
+    rim = math.hypot(float(p[-1, 0]), float(p[-1, 1]))
     if straight:
         items.append(Line(junction, (float(p[-1, 0]), w)))
-        err = 0.0
-    else:
-        p[0] = junction
-        items.append(Polyline.from_array(p, err, "flank"))
-    rim = float(np.hypot(*p[-1]))
-    return _merge_lines(list(chained(items))), rim, err
+        return _merge_lines(list(chained(items))), rim, 0.0, None
+    vertices = p.copy()
+    vertices[0] = junction
+    items.append(Polyline.from_array(vertices, err, "flank"))
+    return _merge_lines(list(chained(items))), rim, err, samples
 
 
 def _to_rim(half: list[Primitive], rim: float, program: MotionProgram, design: GenevaDesign,
-            tol: float) -> tuple[list[Primitive], float]:
+            tol: float, samples: _FlankSamples | None
+            ) -> tuple[list[Primitive], float, _FlankSamples | None]:
     """Extend (tangent line) or trim (exact re-sampling) the flank so it ends on the rim.
 
-    Returns the primitives and the end of the curved flank's parameter s (alpha0, or where
-    it was trimmed).
+    Returns the primitives, the end of the curved flank's parameter s (alpha0, or where
+    it was trimmed) and the curved flank's samples.
     """
     last = half[-1]
     end = np.asarray(last.end)
     r_end = float(np.hypot(*end))
     if abs(rim - r_end) <= 1e-9 * rim:
-        return half, design.alpha0
+        return half, design.alpha0, samples
     if rim > r_end:
         if isinstance(last, Polyline):  # the exact tangent at the mouth, not the last chord's
             fn = _flank_fn(program)
@@ -218,7 +242,7 @@ def _to_rim(half: list[Primitive], rim: float, program: MotionProgram, design: G
         s = -bq + math.sqrt(bq * bq - (r_end * r_end - rim * rim))
         corner = end + s * u
         return [*half, Line((float(end[0]), float(end[1])),
-                            (float(corner[0]), float(corner[1])))], design.alpha0
+                            (float(corner[0]), float(corner[1])))], design.alpha0, samples
     # trim: find alpha where the flank crosses the rim, sample anew up to there
     fn = _flank_fn(program)
     lo, hi = design.alpha_p, design.alpha0
@@ -231,18 +255,16 @@ def _to_rim(half: list[Primitive], rim: float, program: MotionProgram, design: G
             lo = mid
         else:
             hi = mid
-    if tol > 0.0:
-        t, p, err = sample_curve(lambda s: fn(-s), design.alpha_p, lo, tol)
-    else:  # wheel_integrals' topology outline (see _flank_half)
-        p, err = fn(-np.linspace(design.alpha_p, lo, TOPOLOGY_POINTS)), math.nan
     out = list(half[:-1])
     if isinstance(last, Polyline):
-        p[0] = last.start
-        out.append(Polyline.from_array(p, err, "flank"))
+        samples, err = _sample_flank(program, design.alpha_p, lo, tol)
+        vertices = samples.points.copy()
+        vertices[0] = last.start
+        out.append(Polyline.from_array(vertices, err, "flank"))
     else:  # straight flank: shorten the line
         x = math.sqrt(rim * rim - last.end[1] ** 2)
         out.append(Line(last.start, (x, last.end[1])))
-    return out, lo
+    return out, lo, samples
 
 
 @dataclass(frozen=True)
@@ -261,6 +283,7 @@ class _Pitch:
     bore: float
     flank_err: float
     flank_range: tuple[float, float] | None  #: s = -alpha of the curved flank, None: straight
+    flank_samples: _FlankSamples | None  #: the curved flank's exact points, None: straight
 
     @functools.cached_property
     def unit(self) -> tuple[Primitive, ...]:
@@ -275,8 +298,8 @@ class _Pitch:
         """The vertices of :attr:`unit` (arcs at the chord tolerance ``tol``, polylines as
         sampled), without building it: the +y half's points mirrored and reversed, the half's,
         the arcs'. (k, 2) [mm]"""
-        half = np.concatenate([it.points(tol)[:-1] for it in self.half]
-                              + [np.array([self.half[-1].end])])
+        half = np.concatenate([(it.array if isinstance(it, Polyline) else it.points(tol))[:-1]
+                               for it in self.half] + [np.array([self.half[-1].end])])
         arcs = [it.points(tol)[1:] for it in (self.rims[0], self.lock_arc, self.rims[1])]
         return np.concatenate([half[:0:-1] * np.array([1.0, -1.0]), half, *arcs])
 
@@ -291,10 +314,10 @@ def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters
     z = design.slots
     a = design.center_distance_mm
     tol = prm.chord_tolerance_mm if tol is None else tol
-    half, rim_default, flank_err = _flank_half(design, program, prm, tol)
+    half, rim_default, flank_err, samples = _flank_half(design, program, prm, tol)
     rim = rim_default if prm.outer_radius_mm is None else prm.outer_radius_mm
-    half, s_end = _to_rim(half, rim, program, design, tol)
-    curved = any(isinstance(it, Polyline) and it.label == "flank" for it in half)
+    half, s_end, samples = _to_rim(half, rim, program, design, tol, samples)
+    curved = samples is not None
     flank_err = max([it.chord_error for it in half if isinstance(it, Polyline)], default=0.0)
     corner = np.asarray(half[-1].end)
     polar = max(_max_polar_angle(it) for it in half)
@@ -310,8 +333,8 @@ def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters
     # exactly, so that the locking arc does not depend on how finely anything was sampled
     d_slot = min(distance_to(it, (float(center[0]), float(center[1]))) for it in half
                  if not (isinstance(it, Polyline) and it.label == "flank"))
-    if curved:
-        d_slot = min(d_slot, _nearest_on_flank(program, design.alpha_p, s_end, center))
+    if samples is not None:
+        d_slot = min(d_slot, _nearest_on_flank(program, samples, center))
     run = prm.running_clearance_mm
     if prm.locking_disc_radius_mm is None:
         lock_r = d_slot - 2.0 * prm.min_wall_mm
@@ -360,7 +383,8 @@ def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters
         raise ParameterError("bore_diameter_mm", bore,
                              f"a diameter below {2 * hub:.4g} mm (the bore would cut the slots)")
     return _Pitch(tuple(half), rims, rim, center, lock_r, disc_r, lock_arc, d_slot,
-                  depth, bore, flank_err, (design.alpha_p, s_end) if curved else None)
+                  depth, bore, flank_err, (design.alpha_p, s_end) if curved else None,
+                  samples)
 
 
 def _max_polar_angle(item: Primitive) -> float:
@@ -388,77 +412,70 @@ def _max_polar_angle(item: Primitive) -> float:
     return best
 
 
-def _nearest_on_flank(program: MotionProgram, s0: float, s1: float,
+def _nearest_on_flank(program: MotionProgram, samples: _FlankSamples,
                       point: NDArray[np.float64]) -> float:
-    """Smallest distance from ``point`` to the exact curved flank fn(-s), s in [s0, s1]
-    (:func:`genevakit.pin_path.nearest_flank_distance`: NEAREST_GRID points, golden
-    sections to round-off on the bracket of the nearest, both ends). Exact for a point 1 mm
-    or more from the flank (the locking arc's centre is a wall thickness away); nearer,
-    where the distance has a sharp minimum, an upper bound. [mm]"""
-    dist = nearest_flank_distance(s0, s1, float(point[0]) / MM_PER_M,
-                                  float(point[1]) / MM_PER_M, *flank_kernel_args(program),
-                                  NEAREST_GRID)
+    """Smallest distance from ``point`` to the exact curved flank fn(-s), s over the samples'
+    range (:func:`genevakit.pin_path.nearest_flank_distance`: the nearest sample bracketed by
+    its neighbours, golden sections to round-off, both ends). Exact for a point 1 mm or more
+    from the flank (the locking arc's centre is a wall thickness away); nearer, where the
+    distance has a sharp minimum, an upper bound. [mm]"""
+    dist = nearest_flank_distance(samples.s, np.ascontiguousarray(samples.points.T) / MM_PER_M,
+                                  float(point[0]) / MM_PER_M, float(point[1]) / MM_PER_M,
+                                  *flank_kernel_args(program))
     return dist * MM_PER_M
 
 
-#: Evenly spaced points of the exact flank on which its nearest point is bracketed.
-NEAREST_GRID = 65
-
-
-def _flank_nodes(program: MotionProgram, s0: float, s1: float,
-                 nodes: int) -> NDArray[np.float64]:
-    """The exact curved flank fn(-s) at the Chebyshev points of [s0, s1], (nodes, 2). [mm]"""
-    x = _chebyshev(nodes)[0]
-    return _flank_fn(program)(-(0.5 * (s0 + s1) + 0.5 * (s1 - s0) * x))
-
-
 @functools.lru_cache(maxsize=4)
-def _chebyshev(nodes: int) -> tuple[NDArray[np.float64], ...]:
-    """Chebyshev points x of the first kind on [-1, 1], and the matrix that takes samples
-    there to the interpolant's Chebyshev coefficients."""
+def _lobatto(nodes: int) -> tuple[NDArray[np.float64], ...]:
+    """Chebyshev-Lobatto points x_j = -cos(pi j / (nodes - 1)) on [-1, 1] (increasing, both
+    ends), the matrix that takes samples there to the derivative of their Chebyshev
+    interpolant at the same points, and the Clenshaw-Curtis weights (the interpolant's
+    integral: int T_k = 2 / (1 - k^2), k even). Read-only."""
     from numpy.polynomial import chebyshev as cheb
 
-    x = np.cos(np.pi * (np.arange(nodes) + 0.5) / nodes)
-    return x, np.asarray(np.linalg.inv(cheb.chebvander(x, nodes - 1)), dtype=np.float64)
+    n = nodes - 1
+    x = -np.cos(np.pi * np.arange(nodes) / n)
+    x[0], x[-1] = -1.0, 1.0
+    to_coeffs = np.linalg.inv(cheb.chebvander(x, n))
+    der = np.stack([cheb.chebder(np.eye(nodes)[k]) for k in range(nodes)])  # (nodes, n)
+    slope = cheb.chebvander(x, n - 1) @ der.T @ to_coeffs
+    k = np.arange(nodes)
+    moments = np.where(k % 2 == 0, 2.0 / (1.0 - np.where(k == 1, 0, k) ** 2), 0.0)
+    weights = moments @ to_coeffs
+    out = (x, np.ascontiguousarray(slope), weights)
+    for arr in out:
+        arr.flags.writeable = False
+    return out
 
 
-#: Chebyshev points of the exact flank integrals (:func:`_flank_invariants`); the tests show
-#: the integrals converged to round-off at half as many.
-FLANK_NODES = 48
-#: Points of the curved flank in the outline :func:`wheel_integrals` checks for its topology
-#: (evenly spaced in the crank angle: chords of ~1 deg), and the chord tolerance of its arcs
-#: there [mm]; the integrals themselves are exact.
-TOPOLOGY_POINTS = 65
+#: Chebyshev-Lobatto points of the curved flank in :func:`wheel_integrals`: its outline's
+#: topology check (chords of at most ~1.3 deg of crank on the paper's example), the
+#: bracket of the nearest point and the spectral quadrature of the exact flank all take
+#: them; the tests show the integrals converged to round-off at half as many.
+FLANK_NODES = 65
+#: The chord tolerance of the arcs in the outline :func:`wheel_integrals` checks for its
+#: topology [mm]; the integrals themselves are exact.
 TOPOLOGY_ARC_TOLERANCE_MM = 0.01
+
+
+def _flank_invariants_at(points: NDArray[np.float64]) -> tuple[float, float]:
+    """[A, J] contribution of the exact curved flank from its values at Chebyshev-Lobatto
+    points, (nodes, 2) [mm], by the rotation-invariant forms of
+    :func:`genevakit.cad.geometry.invariant_pair`: x and y differentiated as their Chebyshev
+    interpolant, the forms integrated by Clenshaw-Curtis. [mm^2, mm^4]"""
+    _, slope, w = _lobatto(points.shape[0])
+    px, py = points[:, 0], points[:, 1]
+    d = slope @ points
+    form = px * d[:, 1] - py * d[:, 0]  # x dy - y dx, in the variable x (its scale cancels)
+    return float(0.5 * (w @ form)), float(0.25 * (w @ ((px * px + py * py) * form)))
 
 
 def _flank_invariants(program: MotionProgram, s0: float, s1: float,
                       nodes: int = FLANK_NODES) -> tuple[float, float]:
-    """[A, J] contribution of the exact curved flank fn(-s), s from s0 to s1, by the
-    rotation-invariant forms of :func:`genevakit.cad.geometry.invariant_pair`: x(s) and
-    y(s) interpolated at Chebyshev points and differentiated as the interpolant, integrated by
-    Gauss-Legendre. [mm^2, mm^4]"""
-    _, value, slope, w = _quadrature_matrices(nodes)
-    pts = _flank_nodes(program, s0, s1, nodes)
-    px, py = value @ pts[:, 0], value @ pts[:, 1]
-    dx, dy = slope @ pts[:, 0], slope @ pts[:, 1]
-    form = (px * dy - py * dx) * w  # x dy - y dx, in the variable u (its scale cancels)
-    return float(0.5 * form.sum()), float(0.25 * ((px * px + py * py) * form).sum())
-
-
-@functools.lru_cache(maxsize=4)
-def _quadrature_matrices(nodes: int) -> tuple[NDArray[np.float64], ...]:
-    """Chebyshev points x of the first kind on [-1, 1], the matrices that take samples there
-    to the interpolant's values and derivatives at the Gauss-Legendre points, and the
-    Gauss-Legendre weights."""
-    from numpy.polynomial import chebyshev as cheb
-
-    x, to_coeffs = _chebyshev(nodes)
-    u, w = np.polynomial.legendre.leggauss(nodes)
-    value = cheb.chebvander(u, nodes - 1) @ to_coeffs
-    der = np.stack([cheb.chebder(np.eye(nodes)[k]) for k in range(nodes)])  # (n, n-1)
-    slope = cheb.chebvander(u, nodes - 2) @ der.T @ to_coeffs
-    return x, value, slope, w
+    """:func:`_flank_invariants_at` of the flank fn(-s), s from s0 to s1, sampled at
+    ``nodes`` Chebyshev-Lobatto points (the convergence test). [mm^2, mm^4]"""
+    x = _lobatto(nodes)[0]
+    return _flank_invariants_at(_flank_fn(program)(-(0.5 * (s0 + s1) + 0.5 * (s1 - s0) * x)))
 
 
 def _bore(bore: float) -> tuple[Profile, ...]:
@@ -474,15 +491,16 @@ def wheel_integrals(design: GenevaDesign, program: MotionProgram,
     The outline of :func:`build_wheel`, with its curved flanks integrated exactly (spectral
     quadrature of the curve) rather than along the drawing's chords, which cut off up to the
     chord tolerance: the drawn part's values differ from these by that (about 1e-6
-    relative at 1 micrometre, tested). The pitch is sampled for its
-    topology checks only (TOPOLOGY_POINTS on the curved flank); the centroid is on the axis by
-    the z-fold symmetry.
+    relative at 1 micrometre, tested). The curved flank is sampled once, at FLANK_NODES
+    Chebyshev-Lobatto points: they make the outline whose topology is checked, bracket the
+    locking arc's nearest flank point and carry the flank's spectral quadrature. The
+    centroid is on the axis by the z-fold symmetry.
     """
-    pitch = _pitch(design, program, prm, 0.0)  # the flank at TOPOLOGY_POINTS
+    pitch = _pitch(design, program, prm, 0.0)  # the flank at its Lobatto points
     tol = max(prm.chord_tolerance_mm, TOPOLOGY_ARC_TOLERANCE_MM)  # arcs, for the topology
     if not LineString(pitch.chain_points(tol)).is_simple:  # the other pitches repeat it
-        pitch = _pitch(design, program, prm)  # at the drawing's tolerance before giving up
-        if not LineString(pitch.chain_points(prm.chord_tolerance_mm)).is_simple:
+        drawn = _pitch(design, program, prm)  # at the drawing's tolerance before giving up
+        if not LineString(drawn.chain_points(prm.chord_tolerance_mm)).is_simple:
             raise GeometryError("the wheel outline is not simple: one pitch of it crosses "
                                 "itself")
     # lines and arcs exactly, the -y half (mirrored and reversed: the same values) as the +y
@@ -493,8 +511,8 @@ def wheel_integrals(design: GenevaDesign, program: MotionProgram,
             da, dj = invariant_pair(it)
             area += 2.0 * da
             polar += 2.0 * dj
-    if pitch.flank_range is not None:
-        fa, fj = _flank_invariants(program, *pitch.flank_range)
+    if pitch.flank_samples is not None:
+        fa, fj = _flank_invariants_at(pitch.flank_samples.points)
         area += 2.0 * fa
         polar += 2.0 * fj
     for it in (pitch.rims[0], pitch.lock_arc, pitch.rims[1]):
