@@ -87,7 +87,9 @@ def rhs(t: float, y: np.ndarray, v0: float, p: np.ndarray, table: np.ndarray,
     """Time derivative of the state y at time t; fills ``dy`` and the diagnostics ``diag``.
 
     ``v0`` is the impact speed of the current impact (<= 0: none remembered yet, the current
-    approach speed is used), needed by the continuous contact models only.
+    approach speed is used), needed by the continuous contact models only. Reads the first
+    N_DYNAMIC states only (the energy quadratures do not feed back; the solver's inner stages
+    rely on it).
     """
     a = p[P_A]
     b = p[P_B]

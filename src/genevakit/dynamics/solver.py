@@ -105,12 +105,14 @@ def _evaluate_stages(t: float, hh: float, y: np.ndarray, v0: float, p: np.ndarra
     One right-hand-side call site in a loop over the tableau: LLVM inlines the whole model
     (foot-point solve, path, law) at every call site, so seven written-out stages cost seven
     copies of it to compile. The sums run in the order of the written-out formulas, zero
-    coefficients skipped, so the result is the same to the last bit. Leaves y5 in ``yt`` and
-    the diagnostics of f(t + hh, y5) in ``dnew``.
+    coefficients skipped, so the result is the same to the last bit. The inner stages carry
+    the error-controlled states only: the right-hand side does not read the energy
+    quadratures (they ride along), so only y5 is formed for all of them. Leaves y5 in ``yt``
+    and the diagnostics of f(t + hh, y5) in ``dnew``.
     """
     ny = y.shape[0]
     for st in range(1, 7):
-        for i in range(ny):
+        for i in range(ny if st == 6 else m.N_DYNAMIC):
             if st == 1:
                 yt[i] = y[i] + hh * _A21 * k[0, i]
             else:
