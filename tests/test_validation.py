@@ -32,3 +32,21 @@ def test_choice_and_keys() -> None:
         choice("model", "hertz", ["impact", "flores"])
     with pytest.raises(ParameterError, match="dynamics.stifness"):
         known_keys("dynamics", {"stifness": 1}, ["stiffness"])
+
+
+def test_an_empty_table_gives_the_shared_validated_defaults() -> None:
+    # frozen parameters: one default instance serves every design without a table, equal to
+    # the defaults validated anew
+    import dataclasses
+
+    from genevakit.cad.parameters import CadParameters
+    from genevakit.dynamics.parameters import DynamicsParameters
+    from genevakit.validation import field_names
+
+    a, b = DynamicsParameters.from_mapping({}), DynamicsParameters.from_mapping({})
+    assert a is b and a == DynamicsParameters()
+    assert CadParameters.from_section({}) is CadParameters.from_section(None) == CadParameters()
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        a.tolerance = 1.0  # type: ignore[misc]
+    assert DynamicsParameters.from_mapping({"tolerance": 1e-5}).tolerance == 1e-5
+    assert field_names(CadParameters) == tuple(f.name for f in dataclasses.fields(CadParameters))

@@ -7,14 +7,16 @@ given.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable, Iterable, Mapping
 from numbers import Real
-from typing import Any
+from typing import Any, TypeVar, cast
 
 from .errors import ParameterError
 
 ErrorFactory = Callable[[str, Any, str], Exception]
+_T = TypeVar("_T")
 
 
 def number(name: str, value: Any, *, positive: bool = False, nonneg: bool = False,
@@ -61,3 +63,25 @@ def known_keys(section: str, mapping: Mapping[str, Any], allowed: Iterable[str],
             prefix = f"{section}." if section else ""
             raise error(f"{prefix}{key}", mapping[key],
                         "a known key (one of " + ", ".join(options) + ")")
+
+
+
+_FIELD_NAMES: dict[type, tuple[str, ...]] = {}
+_DEFAULTS: dict[type, Any] = {}
+
+
+def field_names(cls: type) -> tuple[str, ...]:
+    """The field names of a dataclass of parameters (the keys its table may have)."""
+    names = _FIELD_NAMES.get(cls)
+    if names is None:
+        names = _FIELD_NAMES[cls] = tuple(f.name for f in dataclasses.fields(cls))
+    return names
+
+
+def default_instance(cls: type[_T]) -> _T:
+    """The parameters' defaults, validated once: a frozen dataclass's one default instance
+    serves every design whose table is empty."""
+    inst = _DEFAULTS.get(cls)
+    if inst is None:
+        inst = _DEFAULTS[cls] = cls()
+    return cast(_T, inst)

@@ -51,12 +51,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass
 from typing import Any
 
 from ..design import GenevaDesign
 from ..errors import ParameterError
 from ..material import PLATE_THICKNESS_MM, STEEL_DENSITY_KG_M3
+from ..validation import default_instance, field_names
 from ..validation import number as _number
 
 #: Finest chord tolerance and interference resolution accepted. [mm]
@@ -134,10 +135,12 @@ class CadParameters:
     def from_section(cls, section: Mapping[str, Any] | None) -> CadParameters:
         """Parse the ``[cad]`` table of a design file (keys = field names, units in names)."""
         if section is None:
-            return cls()
+            return default_instance(cls)
         if not isinstance(section, Mapping):
             raise ParameterError("cad", section, "a table")
-        names = [f.name for f in fields(cls)]
+        if not section:
+            return default_instance(cls)
+        names = field_names(cls)
         for key in section:
             if key not in names:
                 raise ParameterError(f"cad.{key}", section[key],

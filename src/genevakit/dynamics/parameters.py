@@ -47,7 +47,7 @@ from __future__ import annotations
 import math
 import warnings
 from collections.abc import Mapping
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass
 from typing import Any
 
 import numpy as np
@@ -56,7 +56,7 @@ from ..design import GenevaDesign
 from ..errors import GenevaWarning, ParameterError
 from ..material import PLATE_THICKNESS_MM, STEEL_DENSITY_KG_M3
 from ..units import M_PER_MM, MM_PER_M
-from ..validation import choice
+from ..validation import choice, default_instance, field_names
 from ..validation import number as _number
 from .nominal import NOMINAL_SAMPLES, nominal_motion
 
@@ -364,7 +364,7 @@ class DynamicsParameters:
 
     def replace(self, **changes: Any) -> DynamicsParameters:
         """A copy with some fields changed (validated again)."""
-        names = {f.name for f in fields(self)}
+        names = set(field_names(type(self)))
         unknown = sorted(set(changes) - names)
         if unknown:
             raise ParameterError(unknown[0], changes[unknown[0]],
@@ -382,7 +382,9 @@ class DynamicsParameters:
         """Parameters from the ``[dynamics]`` table of a design file (keys = field names)."""
         if not isinstance(raw, Mapping):
             raise ParameterError("dynamics", raw, "a table")
-        names = [f.name for f in fields(cls)]
+        if not raw:  # the defaults, validated once (frozen: one instance serves every design)
+            return default_instance(cls)
+        names = field_names(cls)
         unknown = sorted(set(raw) - set(names))
         if unknown:
             raise ParameterError(f"dynamics.{unknown[0]}", raw[unknown[0]],
