@@ -183,3 +183,29 @@ def test_the_screen_grid_is_the_screen_minus_the_interpolated_nominal():
         - np.interp(want_t, res.t, res.eps2_nominal)
     assert np.array_equal(tg, want_t)
     assert np.allclose(dev, want, rtol=0.0, atol=1e-13 * np.abs(want).max())
+
+
+@pytest.mark.parametrize("absolute", [False, True])
+def test_crossings_are_roots_of_the_model(absolute):
+    # dense.channel_crossing against the model at the time it returns: in every step whose
+    # acceleration changes by more than a little, a level between the step's end values
+    # (or between |eps| at the ends) is met there to a part in 1e8 of that change, and the
+    # time lies in the step
+    design = PAPER
+    res = simulate(design, "combined", DynamicsParameters(), wheel_inertia=1.0)
+    dense = res.dense
+    rng = np.random.default_rng(11)
+    checked = 0
+    for k in range(1, len(res.t)):
+        e0, e1 = res.eps2[k - 1], res.eps2[k]
+        if absolute:
+            e0, e1 = abs(e0), abs(e1)
+        if abs(e1 - e0) < 1e-3 * np.abs(res.eps2).max():
+            continue
+        level = e0 + rng.uniform(0.2, 0.8) * (e1 - e0)
+        tc = dense.crossing(k, m.D_EPS, 0.0, 1.0, level, absolute=absolute)
+        assert res.t[k - 1] <= tc <= res.t[k]
+        got = dense.channel_at(tc, m.D_EPS)
+        assert abs((abs(got) if absolute else got) - level) <= 1e-8 * abs(e1 - e0)
+        checked += 1
+    assert checked > 50

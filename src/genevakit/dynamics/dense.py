@@ -54,9 +54,15 @@ PARABOLA_TOLERANCE = 1e-7
 #: end is the extreme (the quantity is smooth within the step); larger, a peak lies inside.
 END_PROBE = 1e-3
 _GOLD = 0.6180339887498949
-#: Iterations of the Illinois root search of a crossing (regula falsi that halves the value
-#: kept at one end when that end is kept twice; superlinear, ~6-10 evaluations to 1e-12).
+#: Iterations of the root search of a crossing, at most: regula falsi with the
+#: Anderson-Bjorck scaling of the value kept at the end that stays (BIT 13, 1973), which
+#: converges superlinearly without Illinois' halvings.
 ROOT_ITERATIONS = 30
+#: The root search ends when successive points agree to this fraction of the step. The
+#: quantities resolve their roots no finer: a penetration known to ~1e-16 m (round-off at
+#: positions of decimetres) changes by ~1e-6 m over a step, so its zero is defined to ~1e-10
+#: of the step; asking for more only spends evaluations on round-off.
+ROOT_TOLERANCE = 1e-10
 
 
 @njit(cache=True)
@@ -177,7 +183,8 @@ def channel_crossing(t: np.ndarray, y: np.ndarray, c: np.ndarray, v0: np.ndarray
                      absolute: bool) -> float:
     """Time in step k, theta in [th_lo, th_hi], at which g = (|x| if ``absolute`` else x)
     - level changes sign, x = channel - ref and ref linear from ref_lo to ref_hi over the
-    bracket (a nominal value); Illinois root search. th_hi if g keeps its sign."""
+    bracket (a nominal value); Anderson-Bjorck root search (ROOT_TOLERANCE). th_hi if g
+    keeps its sign."""
     ys = np.zeros(m.N_STATE)
     dy = np.empty(m.N_STATE)
     diag = np.empty(m.N_DIAG)
@@ -189,48 +196,45 @@ def channel_crossing(t: np.ndarray, y: np.ndarray, c: np.ndarray, v0: np.ndarray
         return (abs(x) if absolute else x) - level
 
     h = t[k] - t[k - 1]
-    lo = th_lo
-    hi = th_hi
-    glo = ghi = 0.0
-    side = 0
+    # the bracket: xa (kept, its value scaled) and xb (the latest point), g of opposite signs
+    xa = th_lo
+    xb = th_hi
+    ga = gb = 0.0
     last = -1.0
-    # g at both ends (it = 0, 1), then the Illinois variant of regula falsi: one g call site
+    # g at both ends (it = 0, 1), then regula falsi with the Anderson-Bjorck scaling: one g
+    # call site
     for it in range(ROOT_ITERATIONS + 2):
         if it == 0:
-            x = lo
+            x = th_lo
         elif it == 1:
-            x = hi
+            x = th_hi
         else:
-            if hi - lo <= 1e-13:
+            if abs(xb - xa) <= 0.1 * ROOT_TOLERANCE:
                 break
-            x = hi - ghi * (hi - lo) / (ghi - glo) if ghi != glo else 0.5 * (lo + hi)
-            if not lo < x < hi:
-                x = 0.5 * (lo + hi)
-            if abs(x - last) <= 1e-12:  # converged (to 1e-12 of the step)
+            x = xb - gb * (xb - xa) / (gb - ga) if gb != ga else 0.5 * (xa + xb)
+            if not min(xa, xb) < x < max(xa, xb):
+                x = 0.5 * (xa + xb)
+            if abs(x - last) <= ROOT_TOLERANCE:  # converged
                 return t[k - 1] + x * h
             last = x
         gx = g(x)
         if it == 0:
-            glo = gx
+            ga = gx
             continue
         if it == 1:
-            ghi = gx
-            if glo * ghi > 0.0:
+            gb = gx
+            if ga * gb > 0.0:
                 return t[k - 1] + th_hi * h
             continue
         if gx == 0.0:
             return t[k - 1] + x * h
-        if (gx > 0.0) == (ghi > 0.0):
-            hi, ghi = x, gx
-            if side == 1:
-                glo *= 0.5
-            side = 1
-        else:
-            lo, glo = x, gx
-            if side == -1:
-                ghi *= 0.5
-            side = -1
-    return t[k - 1] + 0.5 * (lo + hi) * h
+        if (gx > 0.0) != (gb > 0.0):  # the root between the latest two: xb is kept
+            xa, ga = xb, gb
+        else:  # xa stays: its value scaled down, so that the next point moves towards it
+            scale = 1.0 - gx / gb
+            ga *= scale if scale > 0.0 else 0.5
+        xb, gb = x, gx
+    return t[k - 1] + 0.5 * (xa + xb) * h
 
 
 @njit(cache=True)

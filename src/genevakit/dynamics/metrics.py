@@ -194,10 +194,6 @@ def _signed_extreme(t: np.ndarray, values: np.ndarray, mask: np.ndarray,
     return _refine(t, values, int(idx[j]))
 
 
-#: Bisection steps of a window edge inside a solver step (2^-40 of the step).
-EDGE_ITERATIONS = 40
-
-
 class _Extremes:
     """Extremes and level crossings of derived quantities between solver steps (:mod:`.dense`).
 
