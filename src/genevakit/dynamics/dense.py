@@ -43,12 +43,13 @@ SCREEN_SLACK = 0.5
 #: Points per step of the refinement's first pass (ends included).
 REFINE_POINTS = 5
 #: Evaluations of the parabolic refinement around the best grid point, at most, and its
-#: tolerance on theta (a fraction of the interval: the value is then off by ~|f''| (1e-7 h)^2
-#: / 2, nothing). Successive parabolas converge superlinearly on a smooth peak, in three or
-#: four evaluations; a vertex that gains less than a third of the bracket twice running is
+#: tolerance on theta (a fraction of the interval: the value is then off by ~|f''| (1e-5 h)^2
+#: / 2, some 1e-11 of the quantity's variation over the step; the metrics moved by <= 1.5e-11
+#: from 1e-7). Successive parabolas converge superlinearly on a smooth peak, in two to four
+#: evaluations; a vertex that gains less than a third of the bracket twice running is
 #: replaced by the bracket's golden section point.
 PARABOLA_ITERATIONS = 16
-PARABOLA_TOLERANCE = 1e-7
+PARABOLA_TOLERANCE = 1e-5
 #: Where the best grid point is an end of the interval, the quantity there is compared with
 #: this fraction of the grid's spacing inside: no larger, it falls away from the end, the
 #: end is the extreme (the quantity is smooth within the step); larger, a peak lies inside.
