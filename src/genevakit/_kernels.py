@@ -40,7 +40,8 @@ _PACKAGE = Path(__file__).resolve().parent
 #: The modules that hold numba kernels (relative to the package).
 KERNEL_MODULES = ("classic.py", "pin_path.py", "distance.py", "dynamics/contact.py",
                   "dynamics/friction.py", "dynamics/slot.py", "dynamics/model.py",
-                  "dynamics/nominal.py", "dynamics/solver.py", "dynamics/dense.py")
+                  "dynamics/nominal.py", "dynamics/solver.py", "dynamics/dense.py",
+                  "dynamics/series.py")
 
 #: What else decides the built module: the export list below and the build script.
 _AOT_INPUTS = ("_kernels.py", "_aot_build.py")
@@ -101,6 +102,11 @@ EXPORTS: dict[str, dict[str, tuple[str, ...]]] = {
     "genevakit.dynamics.solver": {
         "integrate": (A1, A2, A1, A1, F, F, B, A1, F, F, I, I, F, A1, A2, A2, A3),
         "eom_jerk": (A1, A2, A2, A1, A2, F),
+    },
+    "genevakit.dynamics.series": {
+        "contact_runs": (S1,),
+        "last_exceedance": (A1, S1, F, F, F),
+        "sign_change": (A1, S1, F, F, B),
     },
     "genevakit.dynamics.dense": {
         "channel_at": (*_DENSE, I, F, I),

@@ -73,6 +73,7 @@ from ..errors import ParameterError
 from ..units import MM_PER_M
 from . import model as m
 from .dense import screen_grid
+from .series import contact_runs, last_exceedance, sign_change
 
 if TYPE_CHECKING:
     from .result import DynamicsResult
@@ -287,12 +288,9 @@ def _settled(t: np.ndarray, dev: np.ndarray, thr: float, start: float, stop: flo
     """First time after ``start`` from which |dev| stays below ``thr`` until ``stop``."""
     if not (math.isfinite(start) and math.isfinite(stop)):
         return start
-    i0 = int(np.searchsorted(t, start))  # the points start <= t < stop
-    i1 = int(np.searchsorted(t, stop))
-    idx = np.flatnonzero(np.abs(dev[i0:i1]) >= thr)
-    if idx.size == 0:
+    k = last_exceedance(t, dev, thr, start, stop)  # among the points start <= t < stop
+    if k < 0:
         return start
-    k = i0 + int(idx[-1])
     end = float(t[min(k + 1, len(t) - 1)])
     if ext is None or k + 1 >= len(t):
         return end
@@ -318,13 +316,9 @@ def _node_after(t: np.ndarray, dev: np.ndarray, edge: float, reach: float,
     if not math.isfinite(edge):
         return edge
     # the first j >= max(k, 1) with t[j - 1] <= edge + reach at which the sign changes
-    j0 = max(int(np.searchsorted(t, edge)), 1)
-    j1 = min(int(np.searchsorted(t, edge + reach, side="right")), len(t) - 1)
-    sign = np.sign(dev[j0 - 1:j1 + 1])
-    change = np.flatnonzero(sign[1:] != sign[:-1])
-    if change.size == 0:
+    j = sign_change(t, dev, edge, edge + reach, False)
+    if j == 0:
         return edge + reach
-    j = j0 + int(change[0])
     if ext is None:
         return float(t[j - 1])
     return min(max(ext.refine(j - 1, 0.0, False, float(t[j - 1])), edge), edge + reach)
@@ -339,15 +333,9 @@ def _node_before(t: np.ndarray, dev: np.ndarray, edge: float, reach: float,
     if abs(float(np.interp(edge, t, dev))) < thr:
         return edge - reach
     # the last j <= min(k, n - 1), j >= 1 with t[j] >= edge - reach at which the sign changes
-    j1 = min(int(np.searchsorted(t, edge, side="right")) - 1, len(t) - 1)
-    j0 = max(int(np.searchsorted(t, edge - reach)), 1)
-    if j1 < j0:
+    j = sign_change(t, dev, edge - reach, edge, True)
+    if j == 0:
         return edge - reach
-    sign = np.sign(dev[j0 - 1:j1 + 1])
-    change = np.flatnonzero(sign[1:] != sign[:-1])
-    if change.size == 0:
-        return edge - reach
-    j = j0 + int(change[-1])
     if ext is None:
         return float(t[j])
     return max(min(ext.refine(j - 1, 0.0, False, float(t[j])), edge), edge - reach)
@@ -355,14 +343,8 @@ def _node_before(t: np.ndarray, dev: np.ndarray, edge: float, reach: float,
 
 def contact_segments(flank: np.ndarray) -> list[tuple[int, int]]:
     """(first, last) indices of every run of consecutive samples in contact with one flank."""
-    n = len(flank)
-    if n == 0:
-        return []
-    first = np.flatnonzero(np.diff(flank) != 0) + 1  # where the flank value changes
-    starts = np.concatenate(([0], first))
-    ends = np.concatenate((first - 1, [n - 1]))
-    on = flank[starts] != 0
-    return list(zip(starts[on].tolist(), ends[on].tolist(), strict=True))
+    runs = contact_runs(np.asarray(flank, dtype=float))
+    return list(zip(runs[0].tolist(), runs[1].tolist(), strict=True))
 
 
 def compute_metrics(res: DynamicsResult, window_deg: float = DEFAULT_WINDOW_DEG,
