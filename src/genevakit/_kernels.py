@@ -65,6 +65,7 @@ EXPORTS: dict[str, dict[str, tuple[str, ...]]] = {
         "path_point": (F, F, F, F, B, A2),
         "path_point3": (F, F, F, F, B, A2),
         "path_point3_sc": (F, F, F, F, F, F, B, A2),
+        "curved_point3": (F, F, F, F, F, F, F, F),
         "path_points": (A1, F, F, F, B, A2),
         "lateral_minimum": (F, F, F, F, F, A2),
         "entry_side_extremes": (A1, A1, F, F, F, A2),
@@ -97,7 +98,7 @@ EXPORTS: dict[str, dict[str, tuple[str, ...]]] = {
         "rhs": (F, A1, F, A1, A2, A1, A1),
     },
     "genevakit.dynamics.nominal": {
-        "nominal_scan": (A1, F, F, F, F, F, B, B, A2, F, F, F, F, A1),
+        "nominal_scan": (A1, F, F, F, F, F, B, A2, F, F, F, F, A1),
     },
     "genevakit.dynamics.solver": {
         "integrate": (A1, A2, A1, A1, F, F, B, A1, F, F, I, I, F, A1, A2, A2, A3),

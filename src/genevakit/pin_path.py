@@ -200,6 +200,14 @@ def path_point3_sc(alpha: float, s: float, c: float, a: float, b: float, alpha_p
         q0, q1, q2, q3, _ = law_derivative(table, -alpha)
         q0 = -q0
         q2 = -q2
+    return curved_point3(s, c, a, b, q0, q1, q2, q3)
+
+
+@njit(cache=True)
+def curved_point3(s: float, c: float, a: float, b: float, q0: float, q1: float, q2: float,
+                  q3: float) -> tuple[float, float, float, float, float, float, float, float]:
+    """:func:`path_point3_sc` on the curved section given the wheel angle and its first three
+    alpha-derivatives q0..q3 there (beta = q0): C = R(-beta) P and its derivatives."""
     px = a - b * c
     py = b * s
     p1x = b * s

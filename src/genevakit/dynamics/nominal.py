@@ -29,7 +29,9 @@ from numpy.typing import NDArray
 
 from .._kernels import njit  # the AOT module or numba's JIT: see _kernels
 from ..design import GenevaDesign
-from ..pin_path import path_point, program_derivative
+from ..errors import ParameterError
+from ..classic import _derivative as classic_derivative
+from ..pin_path import curved_point3, law_derivative, path_point3_sc
 
 #: Crank-angle samples of the nominal motion over the engagement (0.4 deg apart at the paper's
 #: alpha0 = 72 deg).
@@ -38,15 +40,17 @@ NOMINAL_SAMPLES = 361
 
 @njit(cache=True)
 def nominal_scan(alpha: np.ndarray, lam: float, alpha0: float, alpha_p: float, a: float,
-                 b: float, table_motion: bool, curved: bool, table: np.ndarray, omega1: float,
-                 inertia: float, viscous: float, resisting: float,
+                 b: float, curved: bool, table: np.ndarray, omega1: float, inertia: float,
+                 viscous: float, resisting: float,
                  path_y: np.ndarray) -> tuple[float, float, float, float]:
     """(largest load F [N], its crank angle [rad], largest |omega2| [rad/s], beta at alpha[0]
-    [rad]) over the crank angles ``alpha``; the path's y at each into ``path_y`` [m].
+    [rad]) over the crank angles ``alpha`` (within the engagement); the path's y at each into
+    ``path_y`` [m].
 
-    ``table_motion``: the law table holds the motion beyond alpha_p (the program's
-    derivatives); ``curved``: the path has a curved section. The first of equal largest loads
-    counts (numpy's argmax).
+    ``curved``: the program has curved sections, the law table holding the motion beyond
+    alpha_p (as :func:`genevakit.pin_path.program_derivative` and the path of
+    :func:`genevakit.pin_path.path_point3_sc`, whose sine, cosine and law derivatives are
+    shared here). The first of equal largest loads counts (numpy's argmax).
     """
     n = alpha.shape[0]
     best = -1.0
@@ -56,7 +60,20 @@ def nominal_scan(alpha: np.ndarray, lam: float, alpha0: float, alpha_p: float, a
     w1sq = omega1 ** 2
     for i in range(n):
         al = alpha[i]
-        d0, d1, d2, _, _ = program_derivative(al, lam, alpha0, alpha_p, table_motion, table)
+        sa = math.sin(al)
+        ca = math.cos(al)
+        if curved and abs(al) > alpha_p:
+            # the law table on the entry section, its point mirror on the exit section
+            q0, q1, q2, q3, _ = law_derivative(table, al if al < 0.0 else -al)
+            if al > 0.0:
+                q0 = -q0
+                q2 = -q2
+            d0, d1, d2 = q0, q1, q2
+            x, y, x1, y1, x2, y2, _, _ = curved_point3(sa, ca, a, b, q0, q1, q2, q3)
+        else:
+            d0, d1, d2, _, _ = classic_derivative(al, lam)
+            x, y, x1, y1, x2, y2, _, _ = path_point3_sc(al, sa, ca, a, b, alpha_p, curved,
+                                                        table)
         if i == 0:
             beta_first = d0
         w2 = d1 * omega1
@@ -64,7 +81,6 @@ def nominal_scan(alpha: np.ndarray, lam: float, alpha0: float, alpha_p: float, a
         w_peak = max(w_peak, abs(w2))
         sign = 1.0 if w2 > 0.0 else (-1.0 if w2 < 0.0 else 0.0)
         torque = inertia * e2 + viscous * w2 + resisting * sign
-        x, y, x1, y1, x2, y2 = path_point(al, a, b, alpha_p, curved, table)
         path_y[i] = y
         n1 = math.hypot(x1, y1)
         lever = 0.0  # no tangent (C' and C'' vanish together): the point does not count
@@ -109,9 +125,12 @@ def nominal_motion(design: GenevaDesign, program: Any, total_inertia_kg_m2: floa
     d = design
     alpha = np.linspace(-d.alpha0, d.alpha0, n)
     path_y = np.empty(n)
+    if bool(program.uses_table) != bool(program.curved):
+        raise ParameterError("program", program, "a motion program whose law table holds the "
+                             "motion exactly where its path is curved")
     force, where, w_peak, beta0 = nominal_scan(
         alpha, float(d.lam), float(d.alpha0), float(d.alpha_p), float(d.a), float(d.b),
-        bool(program.uses_table), bool(program.curved), program.path_table, float(d.omega1),
+        bool(program.curved), program.path_table, float(d.omega1),
         float(total_inertia_kg_m2), float(viscous_torque_N_m_s), float(resisting_torque_N_m),
         path_y)
     return NominalMotion(force, where, w_peak, beta0, alpha, path_y)
