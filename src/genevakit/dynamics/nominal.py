@@ -28,9 +28,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._kernels import njit  # the AOT module or numba's JIT: see _kernels
+from ..classic import _derivative as classic_derivative
 from ..design import GenevaDesign
 from ..errors import ParameterError
-from ..classic import _derivative as classic_derivative
 from ..pin_path import curved_point3, law_derivative, path_point3_sc
 
 #: Crank-angle samples of the nominal motion over the engagement (0.4 deg apart at the paper's
