@@ -84,16 +84,9 @@ _D5, _D6, _D7 = 701980252875.0 / 199316789632.0, -1453857185.0 / 822651844.0, \
     69997945.0 / 29380423.0
 
 
-#: The tableau as arrays (row j: the stage j + 1 of the k array; row 6 is the 5th-order
-#: solution y5, whose f is the FSAL stage k7), for the loop in _evaluate_stages.
+#: The stages' times as fractions of the step (stage j + 1 of the k array; the 5th-order
+#: solution y5 and the FSAL stage k7 at the step's end), for the loop in _evaluate_stages.
 _C = np.array([0.0, _C2, _C3, _C4, _C5, 1.0, 1.0])
-_A = np.zeros((7, 7))
-_A[1, 0] = _A21
-_A[2, :2] = _A31, _A32
-_A[3, :3] = _A41, _A42, _A43
-_A[4, :4] = _A51, _A52, _A53, _A54
-_A[5, :5] = _A61, _A62, _A63, _A64, _A65
-_A[6, :6] = _B1, 0.0, _B3, _B4, _B5, _B6
 
 
 @njit(cache=True)
@@ -102,25 +95,35 @@ def _evaluate_stages(t: float, hh: float, y: np.ndarray, v0: float, p: np.ndarra
                      dnew: np.ndarray) -> None:
     """Stages 2..7 of one Dormand-Prince step from (t, y) with step hh into k[1..6].
 
-    One right-hand-side call site in a loop over the tableau: LLVM inlines the whole model
+    One right-hand-side call site in a loop over the stages: LLVM inlines the whole model
     (foot-point solve, path, law) at every call site, so seven written-out stages cost seven
-    copies of it to compile. The sums run in the order of the written-out formulas, zero
-    coefficients skipped, so the result is the same to the last bit. The inner stages carry
+    copies of it to compile; each stage's combination of the k is written out (its row of
+    the tableau, zeros skipped, summed in increasing j). The inner stages carry
     the error-controlled states only: the right-hand side does not read the energy
     quadratures (they ride along), so only y5 is formed for all of them. Leaves y5 in ``yt``
     and the diagnostics of f(t + hh, y5) in ``dnew``.
     """
     ny = y.shape[0]
     for st in range(1, 7):
+        # the stage's state, the tableau's row written out (zero coefficients skipped, the
+        # sum in increasing j as the formulas): no loads of the tableau, no tests of its zeros
         for i in range(ny if st == 6 else m.N_DYNAMIC):
             if st == 1:
                 yt[i] = y[i] + hh * _A21 * k[0, i]
+                continue
+            if st == 2:
+                acc = _A31 * k[0, i] + _A32 * k[1, i]
+            elif st == 3:
+                acc = _A41 * k[0, i] + _A42 * k[1, i] + _A43 * k[2, i]
+            elif st == 4:
+                acc = _A51 * k[0, i] + _A52 * k[1, i] + _A53 * k[2, i] + _A54 * k[3, i]
+            elif st == 5:
+                acc = (_A61 * k[0, i] + _A62 * k[1, i] + _A63 * k[2, i] + _A64 * k[3, i]
+                       + _A65 * k[4, i])
             else:
-                acc = 0.0
-                for j in range(st):
-                    if _A[st, j] != 0.0:
-                        acc += _A[st, j] * k[j, i]
-                yt[i] = y[i] + hh * acc
+                acc = (_B1 * k[0, i] + _B3 * k[2, i] + _B4 * k[3, i] + _B5 * k[4, i]
+                       + _B6 * k[5, i])
+            yt[i] = y[i] + hh * acc
         tt = t + hh if st >= 5 else t + _C[st] * hh
         m.rhs(tt, yt, v0, p, table, k[st], dnew if st == 6 else dstage)
 
