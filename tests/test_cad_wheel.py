@@ -247,10 +247,10 @@ def test_the_wheels_j_is_the_limit_of_the_drawn_parts(changes) -> None:
         assert mp.area_m2 * 1e6 == pytest.approx(area, rel=10 * tol / 300.0)
     assert errors[0] < 1e-6 and errors[2] < 1e-8
     assert errors[2] < errors[1] < errors[0]
-    # the spectral quadrature of the flank has converged at its node count
+    # the spectral quadrature of the flank has converged to round-off at half its points
     rng = _pitch(d, prog, prm).flank_range
-    a, b = _flank_invariants(prog, *rng, nodes=24), _flank_invariants(prog, *rng)
-    assert a == pytest.approx(b, rel=1e-8)
+    a, b = _flank_invariants(prog, *rng, nodes=33), _flank_invariants(prog, *rng)
+    assert a == pytest.approx(b, rel=1e-12)
 
 
 @pytest.mark.parametrize("changes", [{}, {"entry_gap_mm": 0.0}, {"junction_angle_deg": 20.0},

@@ -218,17 +218,17 @@ def _flank_half(design: GenevaDesign, program: MotionProgram, prm: ResolvedParam
 
 def _to_rim(half: list[Primitive], rim: float, program: MotionProgram, design: GenevaDesign,
             tol: float, samples: _FlankSamples | None
-            ) -> tuple[list[Primitive], float, _FlankSamples | None]:
+            ) -> tuple[list[Primitive], _FlankSamples | None]:
     """Extend (tangent line) or trim (exact re-sampling) the flank so it ends on the rim.
 
-    Returns the primitives, the end of the curved flank's parameter s (alpha0, or where
-    it was trimmed) and the curved flank's samples.
+    Returns the primitives and the curved flank's samples (re-sampled up to where a trimmed
+    flank meets the rim).
     """
     last = half[-1]
     end = np.asarray(last.end)
     r_end = float(np.hypot(*end))
     if abs(rim - r_end) <= 1e-9 * rim:
-        return half, design.alpha0, samples
+        return half, samples
     if rim > r_end:
         if isinstance(last, Polyline):  # the exact tangent at the mouth, not the last chord's
             fn = _flank_fn(program)
@@ -242,7 +242,7 @@ def _to_rim(half: list[Primitive], rim: float, program: MotionProgram, design: G
         s = -bq + math.sqrt(bq * bq - (r_end * r_end - rim * rim))
         corner = end + s * u
         return [*half, Line((float(end[0]), float(end[1])),
-                            (float(corner[0]), float(corner[1])))], design.alpha0, samples
+                            (float(corner[0]), float(corner[1])))], samples
     # trim: find alpha where the flank crosses the rim, sample anew up to there
     fn = _flank_fn(program)
     lo, hi = design.alpha_p, design.alpha0
@@ -264,7 +264,7 @@ def _to_rim(half: list[Primitive], rim: float, program: MotionProgram, design: G
     else:  # straight flank: shorten the line
         x = math.sqrt(rim * rim - last.end[1] ** 2)
         out.append(Line(last.start, (x, last.end[1])))
-    return out, lo, samples
+    return out, samples
 
 
 @dataclass(frozen=True)
@@ -282,8 +282,13 @@ class _Pitch:
     depth: float
     bore: float
     flank_err: float
-    flank_range: tuple[float, float] | None  #: s = -alpha of the curved flank, None: straight
     flank_samples: _FlankSamples | None  #: the curved flank's exact points, None: straight
+
+    @property
+    def flank_range(self) -> tuple[float, float] | None:
+        """s = -alpha from the junction to the end of the curved flank (None: straight)."""
+        fs = self.flank_samples
+        return None if fs is None else (float(fs.s[0]), float(fs.s[-1]))
 
     @functools.cached_property
     def unit(self) -> tuple[Primitive, ...]:
@@ -303,6 +308,7 @@ class _Pitch:
         arcs = [it.points(tol)[1:] for it in (self.rims[0], self.lock_arc, self.rims[1])]
         return np.concatenate([half[:0:-1] * np.array([1.0, -1.0]), half, *arcs])
 
+
 def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters,
            tol: float | None = None) -> _Pitch:
     """One pitch of the outline, validated: the chain of primitives the wheel repeats z times.
@@ -316,8 +322,7 @@ def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters
     tol = prm.chord_tolerance_mm if tol is None else tol
     half, rim_default, flank_err, samples = _flank_half(design, program, prm, tol)
     rim = rim_default if prm.outer_radius_mm is None else prm.outer_radius_mm
-    half, s_end, samples = _to_rim(half, rim, program, design, tol, samples)
-    curved = samples is not None
+    half, samples = _to_rim(half, rim, program, design, tol, samples)
     flank_err = max([it.chord_error for it in half if isinstance(it, Polyline)], default=0.0)
     corner = np.asarray(half[-1].end)
     polar = max(_max_polar_angle(it) for it in half)
@@ -383,8 +388,7 @@ def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters
         raise ParameterError("bore_diameter_mm", bore,
                              f"a diameter below {2 * hub:.4g} mm (the bore would cut the slots)")
     return _Pitch(tuple(half), rims, rim, center, lock_r, disc_r, lock_arc, d_slot,
-                  depth, bore, flank_err, (design.alpha_p, s_end) if curved else None,
-                  samples)
+                  depth, bore, flank_err, samples)
 
 
 def _max_polar_angle(item: Primitive) -> float:
@@ -451,7 +455,7 @@ def _lobatto(nodes: int) -> tuple[NDArray[np.float64], ...]:
 #: Chebyshev-Lobatto points of the curved flank in :func:`wheel_integrals`: its outline's
 #: topology check (chords of at most ~1.3 deg of crank on the paper's example), the
 #: bracket of the nearest point and the spectral quadrature of the exact flank all take
-#: them; the tests show the integrals converged to round-off at half as many.
+#: them; the integrals are converged to round-off (1e-14) at half as many (tested).
 FLANK_NODES = 65
 #: The chord tolerance of the arcs in the outline :func:`wheel_integrals` checks for its
 #: topology [mm]; the integrals themselves are exact.
@@ -511,8 +515,10 @@ def wheel_integrals(design: GenevaDesign, program: MotionProgram,
             da, dj = invariant_pair(it)
             area += 2.0 * da
             polar += 2.0 * dj
-    if pitch.flank_samples is not None:
-        fa, fj = _flank_invariants_at(pitch.flank_samples.points)
+    samples = pitch.flank_samples
+    if samples is not None:  # its Lobatto points (tol = 0) carry the quadrature
+        fa, fj = (_flank_invariants_at(samples.points) if samples.lobatto
+                  else _flank_invariants(program, samples.s[0], samples.s[-1]))
         area += 2.0 * fa
         polar += 2.0 * fj
     for it in (pitch.rims[0], pitch.lock_arc, pitch.rims[1]):
