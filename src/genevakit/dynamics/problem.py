@@ -22,9 +22,6 @@ from .nominal import nominal_motion
 from .parameters import DynamicsParameters, WheelInertia
 from .slot import mouth_corner, path_depth
 
-#: Crank-angle samples of the nominal motion and path used for the set-up
-#: (:mod:`.nominal`).
-SETUP_SAMPLES = 361
 #: Skip the foot-point solve on the far side of a curved section (:data:`.model.FAR_SIDE`);
 #: False reproduces the exact far-flank diagnostics (the motion is the same to the bit).
 FAR_SIDE_BOUND = True
@@ -47,9 +44,10 @@ class Problem:
         self.total_inertia = self.wheel_inertia + params.load_inertia_kg_m2
         curved = program.curved
         self.table = program.path_table
-        # the rigid motion's load and scales, and the path's side, in one compiled pass
+        # the rigid motion's load and scales, and the path's side, in one compiled pass at
+        # nominal.NOMINAL_SAMPLES crank angles
         nominal = nominal_motion(d, program, self.total_inertia, params.viscous_torque_N_m_s,
-                                 params.total_resisting_torque_N_m, SETUP_SAMPLES)
+                                 params.total_resisting_torque_N_m)
         if curved:
             _check_entry_path(program, nominal.alpha, nominal.path_y_m)
         rho_p = math.sqrt(d.a**2 + d.b**2 - 2.0 * d.a * d.b * math.cos(d.alpha_p))
