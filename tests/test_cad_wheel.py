@@ -222,6 +222,15 @@ def test_outlines_valid_and_symmetric(design: GenevaDesign, kind: str) -> None:
     assert mp.area_m2 * 1e6 == pytest.approx(poly.area, abs=0.01 * poly.length)
 
 
+def _paper_example(changes: dict):
+    """The paper's packing-house example with some keys changed (Geneva.replace)."""
+    from genevakit import Geneva
+
+    g = Geneva.from_file(Path(__file__).resolve().parents[1] / "examples"
+                         / "paper_packinghouse.toml")
+    return g.replace(**changes) if changes else g
+
+
 @pytest.mark.parametrize("changes", [{}, {"entry_gap_mm": 0.0}, {"cad.outer_radius_mm": 300.0},
                                      {"cad.outer_radius_mm": 280.0}],
                          ids=["default", "compensated", "larger rim", "trimmed rim"])
@@ -230,12 +239,9 @@ def test_the_wheels_j_is_the_limit_of_the_drawn_parts(changes) -> None:
     # off a little, less and less as the chord tolerance shrinks (error ~ tolerance)
     import dataclasses
 
-    from genevakit import Geneva
     from genevakit.cad.wheel import _flank_invariants, _pitch, build_wheel, wheel_integrals
 
-    g = Geneva.from_file(Path(__file__).resolve().parents[1] / "examples"
-                         / "paper_packinghouse.toml")
-    g = g.replace(**changes) if changes else g
+    g = _paper_example(changes)
     d, prog = g.design, g.program("combined")
     prm = g.cad_parameters.resolve(d)
     area, polar = wheel_integrals(d, prog, prm)
@@ -267,12 +273,9 @@ def test_nearest_point_of_the_flank_against_a_bounded_minimisation(changes) -> N
 
     from scipy.optimize import minimize_scalar
 
-    from genevakit import Geneva
     from genevakit.cad.wheel import _flank_fn, _lobatto, _nearest_on_flank, _sample_flank
 
-    g = Geneva.from_file(Path(__file__).resolve().parents[1] / "examples"
-                         / "paper_packinghouse.toml")
-    g = g.replace(**changes) if changes else g
+    g = _paper_example(changes)
     d, prog = g.design, g.program("combined")
     fn = _flank_fn(prog)
     s0, s1 = d.alpha_p, d.alpha0

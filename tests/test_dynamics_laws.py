@@ -202,6 +202,21 @@ def test_soft_contact_warns(standard_design):
                             warn=False) == []
 
 
+def _program_or_none(design, kind):
+    """The design's motion program, or None where the strategy drew a design whose program
+    cannot be made (synthesis refused)."""
+    import numpy as np
+
+    from genevakit.errors import GenevaError
+
+    try:
+        program = make_program(design, kind)
+        program.derivatives(np.array([0.0]))
+    except GenevaError:
+        return None
+    return program
+
+
 @pytest.mark.parametrize("kind", ["classic", "combined"])
 @given(design=__import__("strategies").designs(), resisting=st.floats(0.0, 50.0),
        inertia=st.floats(0.01, 5.0))
@@ -211,12 +226,9 @@ def test_nominal_force_through_the_pressure_angle(kind, design, resisting, inert
     import numpy as np
 
     from genevakit.contour import pin_path
-    from genevakit.errors import GenevaError
 
-    try:
-        program = make_program(design, kind)
-        program.derivatives(np.array([0.0]))
-    except GenevaError:
+    program = _program_or_none(design, kind)
+    if program is None:
         return
     params = DynamicsParameters(resisting_torque_N_m=resisting)
     force, where = nominal_contact_force(design, program, params, inertia)
@@ -241,12 +253,9 @@ def test_nominal_motion_against_the_program_and_the_path(kind, design, inertia, 
 
     from genevakit.contour import pin_path
     from genevakit.dynamics.nominal import nominal_motion
-    from genevakit.errors import GenevaError
 
-    try:
-        program = make_program(design, kind)
-        program.derivatives(np.array([0.0]))
-    except GenevaError:
+    program = _program_or_none(design, kind)
+    if program is None:
         return
     nom = nominal_motion(design, program, inertia, viscous, 3.0, 181)
     alpha = np.linspace(-design.alpha0, design.alpha0, 181)

@@ -70,3 +70,15 @@ def test_sign_changes_are_numpys_first_and_last(v, seed, lo, span):
         change = np.flatnonzero(sign[1:] != sign[:-1])
         want = j0 + int(change[-1]) if change.size else 0
     assert sign_change(t, v, lo, hi, True) == want
+
+
+@settings(deadline=None, max_examples=200)
+@given(st.lists(st.floats(-5.0, 5.0), max_size=30), st.floats(-6.0, 6.0), st.booleans())
+def test_search_sorted_is_numpys(values, x, right):
+    from genevakit.dynamics.series import search_sorted
+
+    t = np.sort(np.array(values, dtype=float))
+    side = "right" if right else "left"
+    assert search_sorted(t, x, right) == int(np.searchsorted(t, x, side=side))
+    if t.size:  # at a sample itself, where the two sides differ
+        assert search_sorted(t, float(t[0]), right) == int(np.searchsorted(t, t[0], side=side))

@@ -105,6 +105,7 @@ EXPORTS: dict[str, dict[str, tuple[str, ...]]] = {
         "eom_jerk": (A1, A2, A2, A1, A2, F),
     },
     "genevakit.dynamics.series": {
+        "search_sorted": (A1, F, B),
         "contact_runs": (S1,),
         "last_exceedance": (A1, S1, F, F, F),
         "sign_change": (A1, S1, F, F, B),

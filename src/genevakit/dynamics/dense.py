@@ -31,6 +31,7 @@ from numpy.typing import NDArray
 
 from .._kernels import njit  # the AOT module or numba's JIT: see _kernels
 from . import model as m
+from .series import search_sorted
 
 Array = NDArray[np.float64]
 
@@ -282,22 +283,6 @@ def screen_grid(t: np.ndarray, screen: np.ndarray, nominal: np.ndarray) -> np.nd
     return out
 
 
-@njit(inline="always")
-def _bisect(t: np.ndarray, x: float, right: bool) -> int:
-    """np.searchsorted(t, x, side="right" if right else "left") for ascending t (numba's
-    searchsorted compiles a generic implementation per side: seconds of compile time).
-    Inlined in numba's IR: no compiled function of its own, none per literal ``right``."""
-    lo = 0
-    hi = t.shape[0]
-    while lo < hi:
-        mid = (lo + hi) // 2
-        if (t[mid] <= x) if right else (t[mid] < x):
-            lo = mid + 1
-        else:
-            hi = mid
-    return lo
-
-
 @njit(cache=True)
 def window_extreme(t: np.ndarray, y: np.ndarray, c: np.ndarray, v0: np.ndarray, p: np.ndarray,
                    table: np.ndarray, screen: np.ndarray, values: np.ndarray,
@@ -318,8 +303,8 @@ def window_extreme(t: np.ndarray, y: np.ndarray, c: np.ndarray, v0: np.ndarray, 
     if not (t1 >= t0) or n < 2:
         return np.nan
     is_eps = channel == m.D_EPS
-    k0 = min(max(_bisect(t, t0, True), 1), n - 1)
-    k1 = min(max(_bisect(t, t1, False), k0), n - 1)
+    k0 = min(max(search_sorted(t, t0, True), 1), n - 1)
+    k1 = min(max(search_sorted(t, t1, False), k0), n - 1)
     q = screen.shape[1]
     # the sign of the extreme: samples in the window and the screen of whole steps in it
     hi = -np.inf
@@ -410,7 +395,7 @@ def contact_events(t: np.ndarray, y: np.ndarray, c: np.ndarray, v0: np.ndarray, 
                                   0.0, 1.0, 0.0, 0.0, 0.0, False)
             out[2 * which, j] = tc
             if which == 0:  # the rate there (as channel_at at the time tc)
-                kk = min(max(_bisect(t, tc, True), 1), n - 1)
+                kk = min(max(search_sorted(t, tc, True), 1), n - 1)
                 h = t[kk] - t[kk - 1]
                 th = min(1.0, max(0.0, (tc - t[kk - 1]) / h)) if h > 0.0 else 0.0
                 out[1, j] = _channel(t, y, c, v0, p, table, kk, th,

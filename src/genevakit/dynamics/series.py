@@ -15,9 +15,11 @@ import numpy as np
 from .._kernels import njit  # the AOT module or numba's JIT: see _kernels
 
 
-@njit(cache=True)
-def _search(t: np.ndarray, x: float, right: bool) -> int:
-    """np.searchsorted(t, x, side="right" if right else "left") for ascending t."""
+@njit(inline="always")
+def search_sorted(t: np.ndarray, x: float, right: bool) -> int:
+    """np.searchsorted(t, x, side="right" if right else "left") for ascending t (numba's
+    searchsorted compiles a generic implementation per side: seconds of compile time).
+    Inlined in numba's IR: no compiled function of its own, none per literal ``right``."""
     lo = 0
     hi = t.shape[0]
     while lo < hi:
@@ -53,8 +55,8 @@ def contact_runs(flank: np.ndarray) -> np.ndarray:
 def last_exceedance(t: np.ndarray, v: np.ndarray, level: float, start: float,
                     stop: float) -> int:
     """The last index k with start <= t[k] < stop and |v[k]| >= level; -1 if none."""
-    i0 = _search(t, start, False)
-    i1 = _search(t, stop, False)
+    i0 = search_sorted(t, start, False)
+    i1 = search_sorted(t, stop, False)
     for k in range(i1 - 1, i0 - 1, -1):
         if abs(v[k]) >= level:
             return k
@@ -79,14 +81,14 @@ def sign_change(t: np.ndarray, v: np.ndarray, lo: float, hi: float, last: bool) 
     searchsorted(t, lo) (at least 1) through searchsorted(t, hi, "right") - 1 for the last;
     0 if v keeps its sign there (a NaN counts as a change, as numpy's sign)."""
     n = t.shape[0]
-    j0 = max(_search(t, lo, False), 1)
+    j0 = max(search_sorted(t, lo, False), 1)
     if last:
-        j1 = min(_search(t, hi, True) - 1, n - 1)
+        j1 = min(search_sorted(t, hi, True) - 1, n - 1)
         for j in range(j1, j0 - 1, -1):
             if not _sign(v[j]) == _sign(v[j - 1]):
                 return j
         return 0
-    j1 = min(_search(t, hi, True), n - 1)
+    j1 = min(search_sorted(t, hi, True), n - 1)
     for j in range(j0, j1 + 1):
         if not _sign(v[j]) == _sign(v[j - 1]):
             return j
