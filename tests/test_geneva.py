@@ -262,3 +262,36 @@ def test_series_results_plot_against_the_crank_angle():
         assert isinstance(fig, Figure)
         ax = fig.axes[0]
         assert "crank angle" in ax.get_xlabel() and "deg/s$^2$" in ax.get_ylabel()
+
+
+_PROPERTIES = sorted(n for n, m in vars(Geneva).items() if isinstance(m, property))
+
+
+@pytest.mark.parametrize("name", _PROPERTIES)
+def test_every_property_has_a_one_line_repr(paper, name):
+    """The parameter objects a notebook user inspects (``g.dynamics_parameters``, ...) read as
+    one line of at most 300 characters (found by introspection)."""
+    r = repr(getattr(paper, name))
+    assert len(r) <= 300 and "\n" not in r, (name, len(r))
+
+
+def test_parameter_reprs_show_what_was_set_and_round_trip():
+    """The short repr names only the fields that differ from the defaults, and evaluates back
+    to an equal object (so nothing set is hidden)."""
+    from genevakit.cad.parameters import CadParameters
+    from genevakit.design_file import SynthesisOptions
+    from genevakit.dynamics.parameters import DynamicsParameters
+    from genevakit.sizing.parameters import MaterialParameters, SizingOptions
+
+    cases = [CadParameters(), CadParameters(thickness_mm=12.5, outer_radius_mm=250.0),
+             DynamicsParameters(wheel_inertia_kg_m2=2.0, contact_model="flores"),
+             SynthesisOptions(junction_order=3), MaterialParameters(), SizingOptions()]
+    names = {"CadParameters": CadParameters, "SynthesisOptions": SynthesisOptions,
+             "DynamicsParameters": DynamicsParameters, "MaterialParameters": MaterialParameters,
+             "SizingOptions": SizingOptions}
+    for obj in cases:
+        r = repr(obj)
+        assert eval(r, {}, names) == obj, r
+    assert repr(CadParameters()) == "CadParameters()"
+    assert repr(DynamicsParameters(wheel_inertia_kg_m2=2.0)) \
+        == "DynamicsParameters(wheel_inertia_kg_m2=2)"

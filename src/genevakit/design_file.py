@@ -39,6 +39,7 @@ from typing import Any
 
 from .design import GenevaDesign
 from .errors import DesignError, DesignFileError, ParameterError
+from .notebook import compact_repr
 from .validation import known_keys
 
 REQUIRED_KEYS = ("slots", "center_distance_mm", "pin_radius_mm", "clearance_mm",
@@ -114,6 +115,8 @@ class SynthesisOptions:
         The combined slot's law (:data:`LAWS`). Default "solved" ("optimal" when the file
         gives an objective).
     """
+
+    __repr__ = compact_repr  # only the fields set (a one-line notebook repr)
 
     entry_order: int = 2
     junction_order: int = 4

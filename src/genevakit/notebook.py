@@ -40,6 +40,46 @@ def scalar_fields(obj: Any) -> dict[str, object]:
     return out
 
 
+def compact_repr(obj: Any) -> str:
+    """A one-line repr of a parameter dataclass: only the fields that differ from the defaults.
+
+    A parameter object with dozens of fields reads, in a notebook, as the few that were set
+    (``DynamicsParameters(wheel_inertia_kg_m2=1.0)``); all defaults read as ``Name()``. Numbers
+    are shown with 6 significant digits; the line is cut at :data:`REPR_LIMIT` characters.
+
+    Parameters
+    ----------
+    obj : dataclass instance
+        The parameters.
+
+    Returns
+    -------
+    str
+        ``Name(field=value, ...)``, at most :data:`REPR_LIMIT` characters.
+    """
+    parts = []
+    for f in dataclasses.fields(obj):
+        if not f.repr or f.name.startswith("_"):
+            continue
+        v = getattr(obj, f.name)
+        if f.default is not dataclasses.MISSING:
+            default = f.default
+        elif f.default_factory is not dataclasses.MISSING:
+            default = f.default_factory()
+        else:
+            default = dataclasses.MISSING
+        try:
+            same = bool(v == default)
+        except (TypeError, ValueError):  # arrays compare element-wise
+            same = False
+        if same:
+            continue
+        shown = f"{v:.6g}" if isinstance(v, float) else repr(v)
+        parts.append(f"{f.name}={shown}")
+    text = f"{type(obj).__name__}({', '.join(parts)})"
+    return text if len(text) <= REPR_LIMIT else text[:REPR_LIMIT - 4] + "...)"
+
+
 def html_table(rows: Mapping[str, object], caption: str) -> str:
     """An HTML table of name / value rows, with a caption.
 

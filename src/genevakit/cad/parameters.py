@@ -57,6 +57,7 @@ from typing import Any
 from ..design import GenevaDesign
 from ..errors import ParameterError
 from ..material import PLATE_THICKNESS_MM, STEEL_DENSITY_KG_M3
+from ..notebook import compact_repr
 from ..validation import default_instance, field_names
 from ..validation import number as _number
 
@@ -124,6 +125,8 @@ class CadParameters:
     ParameterError
         If a value is not a number or outside its range.
     """
+
+    __repr__ = compact_repr  # only the fields set (a one-line notebook repr)
 
     locking_disc_radius_mm: float | None = None
     running_clearance_mm: float | None = None

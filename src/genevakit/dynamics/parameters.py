@@ -55,6 +55,7 @@ import numpy as np
 from ..design import GenevaDesign
 from ..errors import GenevaWarning, ParameterError
 from ..material import PLATE_THICKNESS_MM, STEEL_DENSITY_KG_M3
+from ..notebook import compact_repr
 from ..units import M_PER_MM, MM_PER_M
 from ..validation import choice, default_instance, field_names
 from ..validation import number as _number
@@ -235,6 +236,8 @@ class DynamicsParameters:
         An impact window lasts until the vibration stays below this fraction of the program's
         peak acceleration (:mod:`.metrics`). [-]
     """
+
+    __repr__ = compact_repr  # only the fields set (a one-line notebook repr)
 
     contact_model: str = "impact"
     stiffness_N_per_m_n: float = ADAMS_STIFFNESS_N_PER_M_N

@@ -49,6 +49,7 @@ from dataclasses import asdict, dataclass, fields
 from typing import Any
 
 from ..errors import ParameterError
+from ..notebook import compact_repr
 from ..validation import choice, known_keys, number
 
 #: Pascals per Vickers hardness unit (HV is kgf/mm^2 = 9.80665 MPa).
@@ -103,6 +104,8 @@ class MaterialParameters:
     ~genevakit.errors.ParameterError
         If a value is out of range.
     """
+
+    __repr__ = compact_repr  # only the fields set (a one-line notebook repr)
 
     pin_youngs_modulus_GPa: float = 207.0
     pin_poisson_ratio: float = 0.29
@@ -190,6 +193,8 @@ class DriveParameters:
     ~genevakit.errors.ParameterError
         If a value is out of range.
     """
+
+    __repr__ = compact_repr  # only the fields set (a one-line notebook repr)
 
     gear_ratio: float = 1.0
     efficiency: float = 1.0
@@ -282,6 +287,8 @@ class SizingOptions:
     ~genevakit.errors.ParameterError
         If a value is out of range.
     """
+
+    __repr__ = compact_repr  # only the fields set (a one-line notebook repr)
 
     holding_torque_N_m: float = 0.0
     pin_axial_gap_mm: float = 1.0
