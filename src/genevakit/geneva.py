@@ -150,6 +150,24 @@ class Geneva:
     :class:`~genevakit.errors.DesignError` / :class:`~genevakit.errors.ParameterError`; a
     missing required key raises :class:`~genevakit.errors.DesignError`.
 
+    What it gives, by task (each result has a one-line repr, an HTML table, and
+    ``to_frame()`` / ``.plot()`` where it is a series):
+
+    - motion: :meth:`program`, :attr:`law`, :meth:`peaks`;
+    - the slot: :meth:`contours`, :meth:`checks`, :meth:`mouth_margins`;
+    - drawings: :meth:`cad`, :meth:`cad_checks`, :meth:`drawing_sheet`,
+      :meth:`mass_properties`, :meth:`max_running_clearance`;
+    - dynamics: :meth:`simulate`, :meth:`metrics`, :meth:`anti_backlash`,
+      :meth:`wheel_inertia`;
+    - sizing: :meth:`size`; the design's standing: :meth:`verdict`;
+    - variants: :meth:`replace`, :meth:`from_file`, :meth:`to_toml`.
+
+    Slots and laws: a method's ``kind`` is ``"combined"`` (the default) or ``"classic"``
+    (the straight radial slot); a law's name in its place (``"solved"`` or its alias
+    ``"septic"``, ``"given"``, ``"optimal"``) means the combined slot of that law. ``law``
+    names the combined slot's law the same way; None is the design's own
+    (:attr:`law_name`). The classic slot has no law.
+
     Examples
     --------
     >>> g = Geneva(slots=10, center_distance_mm=300, pin_radius_mm=12, clearance_mm=0.1,
@@ -460,13 +478,9 @@ class Geneva:
         Parameters
         ----------
         kind : str, optional
-            The slot: ``"combined"`` (default) or ``"classic"``; a law's name (``"solved"`` or
-            ``"septic"``, ``"given"``, ``"optimal"``) in its place means the combined slot of
-            that law.
+            ``"combined"`` (default), ``"classic"`` or a law's name (the class's Notes).
         law : str or None, optional
-            The combined slot's law by name (``"solved"`` or ``"septic"``, ``"given"``,
-            ``"optimal"``); None (default) is the design's law (:attr:`law_name`). The classic
-            slot has none.
+            The combined slot's law; None (default): the design's (the class's Notes).
 
         Returns
         -------
@@ -498,16 +512,12 @@ class Geneva:
         Parameters
         ----------
         kind : str, optional
-            The slot: ``"combined"`` (default) or ``"classic"``; a law's name (``"solved"`` or
-            ``"septic"``, ``"given"``, ``"optimal"``) in its place means the combined slot of
-            that law.
+            ``"combined"`` (default), ``"classic"`` or a law's name (the class's Notes).
         n : int, optional
             About how many contour samples from the mouth to the slot bottom (default
             :data:`CONTOUR_SAMPLES`, those of the checks).
         law : str or None, optional
-            The combined slot's law by name (``"solved"`` or ``"septic"``, ``"given"``,
-            ``"optimal"``); None (default) is the design's law (:attr:`law_name`). The classic
-            slot has none.
+            The combined slot's law; None (default): the design's (the class's Notes).
 
         Returns
         -------
@@ -525,13 +535,9 @@ class Geneva:
         Parameters
         ----------
         kind : str, optional
-            The slot: ``"combined"`` (default) or ``"classic"``; a law's name (``"solved"`` or
-            ``"septic"``, ``"given"``, ``"optimal"``) in its place means the combined slot of
-            that law.
+            ``"combined"`` (default), ``"classic"`` or a law's name (the class's Notes).
         law : str or None, optional
-            The combined slot's law by name (``"solved"`` or ``"septic"``, ``"given"``,
-            ``"optimal"``); None (default) is the design's law (:attr:`law_name`). The classic
-            slot has none.
+            The combined slot's law; None (default): the design's (the class's Notes).
 
         Returns
         -------
@@ -550,13 +556,9 @@ class Geneva:
         Parameters
         ----------
         kind : str, optional
-            The slot: ``"combined"`` (default) or ``"classic"``; a law's name (``"solved"`` or
-            ``"septic"``, ``"given"``, ``"optimal"``) in its place means the combined slot of
-            that law.
+            ``"combined"`` (default), ``"classic"`` or a law's name (the class's Notes).
         law : str or None, optional
-            The combined slot's law by name (``"solved"`` or ``"septic"``, ``"given"``,
-            ``"optimal"``); None (default) is the design's law (:attr:`law_name`). The classic
-            slot has none.
+            The combined slot's law; None (default): the design's (the class's Notes).
 
         Returns
         -------
@@ -574,13 +576,9 @@ class Geneva:
         Parameters
         ----------
         kind : str, optional
-            The slot: ``"combined"`` (default) or ``"classic"``; a law's name (``"solved"`` or
-            ``"septic"``, ``"given"``, ``"optimal"``) in its place means the combined slot of
-            that law.
+            ``"combined"`` (default), ``"classic"`` or a law's name (the class's Notes).
         law : str or None, optional
-            The combined slot's law by name (``"solved"`` or ``"septic"``, ``"given"``,
-            ``"optimal"``); None (default) is the design's law (:attr:`law_name`). The classic
-            slot has none.
+            The combined slot's law; None (default): the design's (the class's Notes).
 
         Returns
         -------
@@ -622,13 +620,9 @@ class Geneva:
         Parameters
         ----------
         kind : str, optional
-            The slot: ``"combined"`` (default) or ``"classic"``; a law's name (``"solved"`` or
-            ``"septic"``, ``"given"``, ``"optimal"``) in its place means the combined slot of
-            that law.
+            ``"combined"`` (default), ``"classic"`` or a law's name (the class's Notes).
         law : str or None, optional
-            The combined slot's law by name (``"solved"`` or ``"septic"``, ``"given"``,
-            ``"optimal"``); None (default) is the design's law (:attr:`law_name`). The classic
-            slot has none.
+            The combined slot's law; None (default): the design's (the class's Notes).
 
         Returns
         -------
@@ -652,16 +646,12 @@ class Geneva:
         Parameters
         ----------
         kind : str, optional
-            The slot: ``"combined"`` (default) or ``"classic"``; a law's name (``"solved"`` or
-            ``"septic"``, ``"given"``, ``"optimal"``) in its place means the combined slot of
-            that law.
+            ``"combined"`` (default), ``"classic"`` or a law's name (the class's Notes).
         params : ~genevakit.dynamics.DynamicsParameters or None, optional
             The dynamics parameters whose wheel-inertia keys are resolved; None (default): the
             design's [dynamics] table (:attr:`dynamics_parameters`).
         law : str or None, optional
-            The combined slot's law by name (``"solved"`` or ``"septic"``, ``"given"``,
-            ``"optimal"``); None (default) is the design's law (:attr:`law_name`). The classic
-            slot has none.
+            The combined slot's law; None (default): the design's (the class's Notes).
 
         Returns
         -------
@@ -684,13 +674,9 @@ class Geneva:
         Parameters
         ----------
         kind : str, optional
-            The slot: ``"combined"`` (default) or ``"classic"``; a law's name (``"solved"`` or
-            ``"septic"``, ``"given"``, ``"optimal"``) in its place means the combined slot of
-            that law.
+            ``"combined"`` (default), ``"classic"`` or a law's name (the class's Notes).
         law : str or None, optional
-            The combined slot's law by name (``"solved"`` or ``"septic"``, ``"given"``,
-            ``"optimal"``); None (default) is the design's law (:attr:`law_name`). The classic
-            slot has none.
+            The combined slot's law; None (default): the design's (the class's Notes).
 
         Returns
         -------
@@ -719,13 +705,9 @@ class Geneva:
         Parameters
         ----------
         kind : str, optional
-            The slot: ``"combined"`` (default) or ``"classic"``; a law's name (``"solved"`` or
-            ``"septic"``, ``"given"``, ``"optimal"``) in its place means the combined slot of
-            that law.
+            ``"combined"`` (default), ``"classic"`` or a law's name (the class's Notes).
         law : str or None, optional
-            The combined slot's law by name (``"solved"`` or ``"septic"``, ``"given"``,
-            ``"optimal"``); None (default) is the design's law (:attr:`law_name`). The classic
-            slot has none.
+            The combined slot's law; None (default): the design's (the class's Notes).
 
         Returns
         -------
@@ -753,13 +735,9 @@ class Geneva:
         Parameters
         ----------
         kind : str, optional
-            The slot: ``"combined"`` (default) or ``"classic"``; a law's name (``"solved"`` or
-            ``"septic"``, ``"given"``, ``"optimal"``) in its place means the combined slot of
-            that law.
+            ``"combined"`` (default), ``"classic"`` or a law's name (the class's Notes).
         law : str or None, optional
-            The combined slot's law by name (``"solved"`` or ``"septic"``, ``"given"``,
-            ``"optimal"``); None (default) is the design's law (:attr:`law_name`). The classic
-            slot has none.
+            The combined slot's law; None (default): the design's (the class's Notes).
         search : bool, optional
             Also search the largest running clearance (default False: ``clearance_limit`` is
             None).
@@ -802,13 +780,9 @@ class Geneva:
         Parameters
         ----------
         kind : str, optional
-            The slot: ``"combined"`` (default) or ``"classic"``; a law's name (``"solved"`` or
-            ``"septic"``, ``"given"``, ``"optimal"``) in its place means the combined slot of
-            that law.
+            ``"combined"`` (default), ``"classic"`` or a law's name (the class's Notes).
         law : str or None, optional
-            The combined slot's law by name (``"solved"`` or ``"septic"``, ``"given"``,
-            ``"optimal"``); None (default) is the design's law (:attr:`law_name`). The classic
-            slot has none.
+            The combined slot's law; None (default): the design's (the class's Notes).
         clearance_floor : float or None, optional
             The lowest running clearance searched, as a fraction in (0, 1) of the drawn one;
             None (default): :data:`genevakit.locking_play.CLEARANCE_FLOOR`.
@@ -864,13 +838,9 @@ class Geneva:
         Parameters
         ----------
         kind : str, optional
-            The slot: ``"combined"`` (default) or ``"classic"``; a law's name (``"solved"`` or
-            ``"septic"``, ``"given"``, ``"optimal"``) in its place means the combined slot of
-            that law.
+            ``"combined"`` (default), ``"classic"`` or a law's name (the class's Notes).
         law : str or None, optional
-            The combined slot's law by name (``"solved"`` or ``"septic"``, ``"given"``,
-            ``"optimal"``); None (default) is the design's law (:attr:`law_name`). The classic
-            slot has none.
+            The combined slot's law; None (default): the design's (the class's Notes).
 
         Returns
         -------
@@ -914,13 +884,9 @@ class Geneva:
         Parameters
         ----------
         kind : str, optional
-            The slot: ``"combined"`` (default) or ``"classic"``; a law's name (``"solved"`` or
-            ``"septic"``, ``"given"``, ``"optimal"``) in its place means the combined slot of
-            that law.
+            ``"combined"`` (default), ``"classic"`` or a law's name (the class's Notes).
         law : str or None, optional
-            The combined slot's law by name (``"solved"`` or ``"septic"``, ``"given"``,
-            ``"optimal"``); None (default) is the design's law (:attr:`law_name`). The classic
-            slot has none.
+            The combined slot's law; None (default): the design's (the class's Notes).
 
         Returns
         -------
@@ -951,13 +917,9 @@ class Geneva:
         Parameters
         ----------
         kind : str, optional
-            The slot: ``"combined"`` (default) or ``"classic"``; a law's name (``"solved"`` or
-            ``"septic"``, ``"given"``, ``"optimal"``) in its place means the combined slot of
-            that law.
+            ``"combined"`` (default), ``"classic"`` or a law's name (the class's Notes).
         law : str or None, optional
-            The combined slot's law by name (``"solved"`` or ``"septic"``, ``"given"``,
-            ``"optimal"``); None (default) is the design's law (:attr:`law_name`). The classic
-            slot has none.
+            The combined slot's law; None (default): the design's (the class's Notes).
         progress : callable or None, optional
             Called with the fraction of the index motion's time done, in (0, 1], as the
             solver goes (default None: not reported). Not called for a cached run.
@@ -1015,13 +977,9 @@ class Geneva:
         Parameters
         ----------
         kind : str, optional
-            The slot: ``"combined"`` (default) or ``"classic"``; a law's name (``"solved"`` or
-            ``"septic"``, ``"given"``, ``"optimal"``) in its place means the combined slot of
-            that law.
+            ``"combined"`` (default), ``"classic"`` or a law's name (the class's Notes).
         law : str or None, optional
-            The combined slot's law by name (``"solved"`` or ``"septic"``, ``"given"``,
-            ``"optimal"``); None (default) is the design's law (:attr:`law_name`). The classic
-            slot has none.
+            The combined slot's law; None (default): the design's (the class's Notes).
 
         Raises
         ------
@@ -1068,16 +1026,12 @@ class Geneva:
         Parameters
         ----------
         kind : str, optional
-            The slot: ``"combined"`` (default) or ``"classic"``; a law's name (``"solved"`` or
-            ``"septic"``, ``"given"``, ``"optimal"``) in its place means the combined slot of
-            that law.
+            ``"combined"`` (default), ``"classic"`` or a law's name (the class's Notes).
         margin : float, optional
             The fraction of the torque kept clear on both sides of the recommended torque,
             in [0, 1] (default 0.1, i.e. 10 %).
         law : str or None, optional
-            The combined slot's law by name (``"solved"`` or ``"septic"``, ``"given"``,
-            ``"optimal"``); None (default) is the design's law (:attr:`law_name`). The classic
-            slot has none.
+            The combined slot's law; None (default): the design's (the class's Notes).
 
         Returns
         -------
@@ -1102,15 +1056,11 @@ class Geneva:
         Parameters
         ----------
         kind : str, optional
-            The slot: ``"combined"`` (default) or ``"classic"``; a law's name (``"solved"`` or
-            ``"septic"``, ``"given"``, ``"optimal"``) in its place means the combined slot of
-            that law.
+            ``"combined"`` (default), ``"classic"`` or a law's name (the class's Notes).
         dynamics : bool, optional
             Simulate one index motion and include its metrics (default True).
         law : str or None, optional
-            The combined slot's law by name (``"solved"`` or ``"septic"``, ``"given"``,
-            ``"optimal"``); None (default) is the design's law (:attr:`law_name`). The classic
-            slot has none.
+            The combined slot's law; None (default): the design's (the class's Notes).
 
         Returns
         -------
@@ -1163,13 +1113,9 @@ class Geneva:
         Parameters
         ----------
         kind : str, optional
-            The slot: ``"combined"`` (default) or ``"classic"``; a law's name (``"solved"`` or
-            ``"septic"``, ``"given"``, ``"optimal"``) in its place means the combined slot of
-            that law.
+            ``"combined"`` (default), ``"classic"`` or a law's name (the class's Notes).
         law : str or None, optional
-            The combined slot's law by name (``"solved"`` or ``"septic"``, ``"given"``,
-            ``"optimal"``); None (default) is the design's law (:attr:`law_name`). The classic
-            slot has none.
+            The combined slot's law; None (default): the design's (the class's Notes).
 
         Returns
         -------
@@ -1267,13 +1213,9 @@ class Geneva:
         Parameters
         ----------
         kind : str, optional
-            The slot: ``"combined"`` (default) or ``"classic"``; a law's name (``"solved"`` or
-            ``"septic"``, ``"given"``, ``"optimal"``) in its place means the combined slot of
-            that law.
+            ``"combined"`` (default), ``"classic"`` or a law's name (the class's Notes).
         law : str or None, optional
-            The combined slot's law by name (``"solved"`` or ``"septic"``, ``"given"``,
-            ``"optimal"``); None (default) is the design's law (:attr:`law_name`). The classic
-            slot has none.
+            The combined slot's law; None (default): the design's (the class's Notes).
         drawing : bool, optional
             Include the drawing checks (default False).
         dynamics : bool, optional
