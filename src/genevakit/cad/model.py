@@ -55,6 +55,33 @@ class CadModel:
         """Motion program: "classic" or "combined"."""
         return self.program.kind
 
+    def heights(self) -> dict[str, tuple[float, float]]:
+        """Where each part's solid lies along the axes: (z0, height) from its plane. [mm]
+
+        The wheel, the locking disc and the pin stand on the plane z = 0 through the
+        thickness t; the crank plate carries the disc and the pin from below (half the
+        thickness, z in [-t/2, 0]). The STL and STEP exports both extrude by these.
+
+        Returns
+        -------
+        dict of str to tuple of float
+            ``wheel``, ``locking_disc``, ``crank``, ``pin``: (z0, height). [mm]
+        """
+        t = self.resolved.thickness_mm
+        return {"wheel": (0.0, t), "locking_disc": (0.0, t), "crank": (-0.5 * t, 0.5 * t),
+                "pin": (0.0, t)}
+
+    def driver_parts(self) -> dict[str, Part]:
+        """The driver's parts in its own frame, in file order. [mm]
+
+        Returns
+        -------
+        dict of str to Part
+            ``locking_disc``, ``crank``, ``pin`` (crank axis at the origin). [mm]
+        """
+        dr = self.driver
+        return {"locking_disc": dr.disc, "crank": dr.crank, "pin": dr.pin}
+
     def placed(self, alpha: float, beta: float | None = None) -> dict[str, Part]:
         """All parts in the world frame at crank angle alpha [rad] (wheel angle from the
         motion, or ``beta`` [rad] if given): keys wheel, locking_disc, crank, pin.

@@ -168,12 +168,11 @@ def write_step(model: CadModel, out_dir: str | os.PathLike[str]) -> list[Path]:
         If an outline cannot be made a solid or a file cannot be written.
     """
     require_kernel()
-    t = model.resolved.thickness_mm
+    heights = model.heights()
     d = Path(out_dir)
-    wheel = _write([_solid(model.wheel.part, 0.0, t)], d / "wheel.step")
-    dr = model.driver
-    driver = _write([_solid(dr.disc, 0.0, t), _solid(dr.crank, -0.5 * t, 0.5 * t),
-                     _solid(dr.pin, 0.0, t)], d / "driver.step")
+    wheel = _write([_solid(model.wheel.part, *heights["wheel"])], d / "wheel.step")
+    driver = _write([_solid(p, *heights[name]) for name, p in model.driver_parts().items()],
+                    d / "driver.step")
     return [wheel, driver]
 
 

@@ -108,14 +108,11 @@ def bodies(model: CadModel, which: str, alpha: float | None = None
     ParameterError
         If ``which`` is not one of ``FILES``.
     """
-    t = model.resolved.thickness_mm
-    heights = {"wheel": (0.0, t), "locking_disc": (0.0, t), "crank": (-0.5 * t, 0.5 * t),
-               "pin": (0.0, t)}
-    dr = model.driver
+    heights = model.heights()
     if which == "wheel":
         parts = {"wheel": model.wheel.part}
     elif which == "driver":
-        parts = {"locking_disc": dr.disc, "crank": dr.crank, "pin": dr.pin}
+        parts = model.driver_parts()
     elif which == "assembly":
         parts = model.placed(-model.design.alpha0 if alpha is None else alpha)
     else:
