@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 from genevakit.errors import GenevaError, MissingExtraError
-from genevakit.extras import DISTRIBUTIONS, EXTRAS, missing, require
+from genevakit.extras import BENCHMARK_EXTRAS, DISTRIBUTIONS, EXTRAS, missing, require
 
 ROOT = Path(__file__).resolve().parents[1]
 DESIGN = ROOT / "examples" / "paper_standard.toml"
@@ -110,6 +110,9 @@ def test_extras_table_matches_pyproject():
     for extra, modules in EXTRAS.items():
         declared = {_import_name(r) for r in extras[extra]}
         assert declared == {m.lower() for m in modules}, (extra, declared, modules)
-    # `all` brings every extra a user can run
+    # `all` brings every extra a user can run (not the benchmarks'); `test` every extra the
+    # tests exercise, the benchmarks' included
     all_extras = set(re.search(r"\[(.*)\]", extras["all"][0]).group(1).split(","))
-    assert all_extras == set(EXTRAS)
+    assert all_extras == set(EXTRAS) - set(BENCHMARK_EXTRAS)
+    test_extras = set(re.search(r"\[(.*)\]", extras["test"][0]).group(1).split(","))
+    assert set(BENCHMARK_EXTRAS) <= test_extras

@@ -7,7 +7,10 @@ extra      packages (import names)             what needs them
 ``study``  pyarrow, distributed (Dask)         ``genevakit study`` (Dask for ``--workers`` > 1
                                                and ``--scheduler``)
 ``step``   OCP (cadquery-ocp)                  ``genevakit cad --step``
-``all``    every package above
+``all``    every package above but ``peer``'s
+``peer``   exudyn                              ``benchmarks/bench_peer_exudyn.py`` (the same
+                                               index motion in Exudyn); in ``test``, not
+                                               ``all``
 =========  ==================================  ==============================================
 
 :func:`require` checks that packages can be found without importing them (a few
@@ -26,7 +29,11 @@ EXTRAS: dict[str, tuple[str, ...]] = {
     "web": ("plotly", "starlette", "uvicorn"),
     "study": ("pyarrow", "distributed"),
     "step": ("OCP",),
+    "peer": ("exudyn",),
 }
+
+#: the extras for the benchmarks, not parts of genevakit a user runs: left out of ``all``
+BENCHMARK_EXTRAS = ("peer",)
 
 #: import name -> the name of the distribution on PyPI, where the two differ
 DISTRIBUTIONS = {"distributed": "dask[distributed]", "OCP": "cadquery-ocp"}
