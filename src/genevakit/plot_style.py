@@ -88,7 +88,7 @@ _WORDS = {
     "entry_gap": "entry gap",
 }
 
-_SYMBOL = re.compile(r"\b(eps_[a-d]|alpha_p|mu_static|mu_dynamic)\b")
+_SYMBOL = re.compile(r"(?<![A-Za-z0-9])(eps_[a-d]|alpha_p)(?![A-Za-z0-9])")
 
 
 def unit_text(unit: str) -> str:

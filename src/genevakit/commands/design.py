@@ -102,10 +102,11 @@ def _write(g: Any, summary: Any, optimal: Any, out: Any, args: argparse.Namespac
     if not args.no_plots:
         from ..plotting import contour_figure, motion_figure
 
-        save_figure(motion_figure([summary.classic, summary.combined]),
-                    out / "motion.png", dpi=120)
+        save_figure(motion_figure([summary.classic, summary.combined], name=g.path.stem,
+                                  law=g.law_name), out / "motion.png", dpi=120)
         for kind in KINDS:
-            save_figure(contour_figure(g.program(kind), contours=g.contours(kind, args.samples)),
+            save_figure(contour_figure(g.program(kind), contours=g.contours(kind, args.samples),
+                                       name=g.path.stem, law=g.law_name),
                         out / f"contour_{kind}.png", dpi=120)
         if optimal is not None:
             from .optimal_output import save_optimal_figures
