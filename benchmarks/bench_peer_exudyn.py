@@ -52,8 +52,9 @@ DYNAMICS = {"wheel_inertia_kg_m2": 1.0, "mouth_corner": False}
 #: main()'s return when the peer extra is missing: benchmarks/run.py reports the module as
 #: skipped (not measured), automake's "skipped" exit status
 SKIPPED = 77
-GENEVAKIT_TOLERANCES = (1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8)
-EXUDYN_TOLERANCES = (1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9)
+#: half decades for both, so that neither's cheapest run within an error is missed by far
+GENEVAKIT_TOLERANCES = (1e-2, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 1e-6, 1e-7, 1e-8)
+EXUDYN_TOLERANCES = (1e-4, 1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 3e-8, 1e-8, 1e-9)
 #: the reference run's tolerance (genevakit), checked against Exudyn at its tightest
 REFERENCE_TOLERANCE = 1e-11
 EXUDYN_TIGHTEST = 1e-12
@@ -194,13 +195,17 @@ class ExudynSetup:
         self.t_end, self.h_max, self.h_min = prob.t_end, prob.h_max, prob.h_min  # [s]
 
 
-def run_exudyn(setup: ExudynSetup, tolerance: float) -> ExudynRun:
-    """Build the Exudyn model of the case and integrate it with DOPRI5 at ``tolerance``
-    (absolute and relative) from pin entry to the mouth."""
+def build_exudyn(setup: ExudynSetup, tolerance: float,
+                 torque: Callable[[float, float, float], float] | None = None
+                 ) -> tuple[Any, Any, Any, list[Any]]:
+    """The Exudyn model of the case, assembled, and its settings for DOPRI5 at ``tolerance``
+    (absolute and relative) from pin entry to the mouth: (the system container, its system,
+    the simulation settings, the two sensors). ``torque`` replaces ``setup.torque`` (e.g. to
+    count its calls)."""
     import exudyn as exu
     from exudyn.itemInterface import NodeGenericODE2, ObjectGenericODE2, SensorNode
 
-    tq = setup.torque
+    tq = setup.torque if torque is None else torque
     sc = exu.SystemContainer()
     mbs = sc.AddSystem()
     node = mbs.AddNode(NodeGenericODE2(numberOfODE2Coordinates=1, referenceCoordinates=[0.0],
@@ -228,10 +233,42 @@ def run_exudyn(setup: ExudynSetup, tolerance: float) -> ExudynRun:
     ss.solution.file.write = False
     ss.solution.sensors.writePeriod = 0.0  # every step
     ss.show.computationTime = False
+    return sc, mbs, ss, sensors
+
+
+def run_exudyn(setup: ExudynSetup, tolerance: float,
+               torque: Callable[[float, float, float], float] | None = None) -> ExudynRun:
+    """Build the Exudyn model (:func:`build_exudyn`), integrate it and read its steps."""
+    _sc, mbs, ss, sensors = build_exudyn(setup, tolerance, torque)
     if not mbs.SolveDynamic(ss):
         raise RuntimeError(f"Exudyn's DOPRI5 failed at tolerance {tolerance:g}")
     q, v = (np.asarray(mbs.GetSensorStoredData(s)) for s in sensors)
     return ExudynRun(q[:, 0].copy(), q[:, 1].copy(), v[:, 1].copy())
+
+
+def exudyn_cost(setup: ExudynSetup, tolerance: float, rounds: int) -> dict[str, float]:
+    """Where an Exudyn run's time goes: building and assembling the model [s] (best of
+    ``rounds``), the calls of the user function in one run, and the Python torque function
+    alone per call [s] (best of ``rounds`` passes over the run's steps)."""
+    calls = 0
+
+    def counted(t: float, beta: float, omega: float) -> float:
+        nonlocal calls
+        calls += 1
+        return setup.torque(t, beta, omega)
+
+    run = run_exudyn(setup, tolerance, counted)
+    build = min(timed_rounds({"build": partial(build_exudyn, setup, tolerance)},
+                             rounds)["build"])
+    states = list(zip(run.t.tolist(), run.beta.tolist(), run.omega.tolist(), strict=True))
+    tq = setup.torque
+
+    def all_states() -> None:
+        for s in states:
+            tq(*s)
+
+    per_call = min(timed_rounds({"torque": all_states}, rounds)["torque"]) / len(states)
+    return {"build_s": build, "calls": float(calls), "torque_per_call_s": per_call}
 
 
 def genevakit_rhs(g: Any) -> tuple[Any, Callable[[float, float, float], np.ndarray]]:
@@ -396,6 +433,13 @@ def main(argv: list[str] | None = None) -> int:
               f"genevakit at {gk[2]} {gk[0] * 1e3:.2f} ms, Exudyn at {ex[2]} "
               f"{ex[0] * 1e3:.2f} ms: "
               f"{ex[0] / gk[0]:.1f}x (best), {ex[1] / gk[1]:.1f}x (median)")
+    tol = 1e-6
+    cost = exudyn_cost(setup, tol, args.rounds)
+    key = f"Exudyn {tol:.0e}"
+    print(f"\nExudyn at {tol:g} ({min(times[key]) * 1e3:.2f} ms): building and assembling "
+          f"the model {cost['build_s'] * 1e3:.2f} ms; {cost['calls']:.0f} calls of the Python "
+          f"user function, the torque function alone {cost['torque_per_call_s'] * 1e6:.2f} us "
+          f"a call ({cost['calls'] * cost['torque_per_call_s'] * 1e3:.2f} ms)")
     return 0
 
 
