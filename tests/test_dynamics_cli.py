@@ -107,7 +107,7 @@ def test_not_converging_exits_2(tmp_path, capsys):
 
 
 def test_ctrl_c_is_clean(tmp_path, capsys, monkeypatch):
-    from genevakit.commands import progress
+    from genevakit import progress
 
     def interrupt(self, fraction):
         raise KeyboardInterrupt

@@ -201,16 +201,26 @@ def test_record_equals_the_compare_command() -> None:
 def test_progress_bar_rate_and_eta() -> None:
     import io
 
-    from genevakit.study.progress import ProgressBar
+    from genevakit.progress import Progress
 
-    buf = io.StringIO()
-    bar = ProgressBar(10, "t", done=4, stream=buf)
-    bar.start -= 2.0  # as if 2 s ago: 3 computed in 2 s -> 1.5 eval/s, 3 left -> 2 s
+    class Terminal(io.StringIO):
+        def isatty(self) -> bool:
+            return True
+
+    buf = Terminal()
+    bar = Progress("t", 10, unit="eval", done=4, stream=buf, delay=0)
+    bar._bar.start_t -= 2.0  # as if 2 s ago: 3 computed in 2 s -> 1.5 eval/s, 3 left -> 2 s
     bar.update(3)
+    assert bar.rate() == pytest.approx(1.5, rel=0.01) and bar.done == 7
     bar.close()
-    line = buf.getvalue().splitlines()[0]
-    assert line.startswith("t: 7/10 [") and "70.0 %" in line
-    assert "1.5 eval/s" in line and "ETA 2 s" in line
+    line = buf.getvalue().split("\r")[-1]
+    assert line.startswith("t:  70%|") and "7/10" in line and line.endswith("\n")
+    assert "1.50eval/s" in line and "<00:02," in line  # the time left: 3 / 1.5 eval/s
+    quiet = io.StringIO()  # not a terminal: nothing, the count kept
+    bar = Progress("t", 10, unit="eval", stream=quiet, delay=0)
+    bar.update(10)
+    bar.close()
+    assert quiet.getvalue() == "" and bar.done == 10
 
 
 # --------------------------------------------------------------------------- execution

@@ -66,6 +66,7 @@ def run(args: argparse.Namespace) -> int:
     from ..errors import ParameterError
     from ..geneva import Geneva
     from ..io import design_stamp, output_dir_arg, output_set
+    from ..progress import Progress
     from ..validation import number
 
     if args.frames < 2 or args.frames > 500:
@@ -77,21 +78,17 @@ def run(args: argparse.Namespace) -> int:
     if args.step:  # fail before the long work if the kernel is missing
         from ..cad.step_export import require_kernel
         require_kernel()
-    res = g.cad_parameters
-    slow = (res.chord_tolerance_mm < 1e-3 or res.interference_resolution_mm < 1e-2
-            or g.design.center_distance_mm > 1000.0)  # may take more than a few seconds
-    _stage(slow, "building the wheel and driver outlines")
-    model = g.cad(args.design)
-    _stage(slow, "checking them over a crank revolution")
-    report = g.cad_checks(args.design)
-    _stage(slow or args.clearance_search, "the locking play" + (
-        " and the largest running clearance within the mouth gaps (the drawing rebuilt at "
-        "other running clearances)" if args.clearance_search else ""))
-    margins = g.mouth_margins(args.design, search=args.clearance_search)
-    _stage(slow, "writing the drawings")
     alpha = None if args.assembly_angle_deg is None else math.radians(args.assembly_angle_deg)
-    with output_set(args.out, "cad", **design_stamp(args.file)) as out:
-        _write(g, model, report, out.path, args, alpha)
+    names = phases(args)
+    with Progress("genevakit cad", phases=names) as bar:  # on a terminal only
+        bar.phase(names[0])  # the outlines
+        model = g.cad(args.design)
+        bar.phase(names[1])  # their checks over a crank revolution
+        report = g.cad_checks(args.design)
+        bar.phase(names[2])  # the locking play (and the clearance search)
+        margins = g.mouth_margins(args.design, search=args.clearance_search)
+        with output_set(args.out, "cad", **design_stamp(args.file)) as out:
+            _write(g, model, report, out.path, args, alpha, bar)
     verdict = g.verdict(args.design, drawing=True)
     print(report.format())
     print(margins.format())
@@ -109,35 +106,51 @@ def run(args: argparse.Namespace) -> int:
     return 0 if verdict.passed else 1
 
 
-def _stage(show: bool, what: str) -> None:
-    """Progress of a slow run on stderr (fine tolerances or a large wheel)."""
-    import sys
-    import time
+def phases(args: argparse.Namespace) -> list[str]:
+    """The phases of a ``genevakit cad`` run, in order, as its progress bar names them.
 
-    if show and sys.stderr.isatty():  # in a pipe or a log an error stays the one line
-        print(f"genevakit cad: {what} ... ({time.process_time():.1f} s)", file=sys.stderr,
-              flush=True)
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed arguments (``clearance_search``, ``no_animation``, ``step``, ``stl``).
+
+    Returns
+    -------
+    list of str
+        ``outline``, ``checks``, ``locking play``, ``DXF``, ``SVG``, then ``GIF``, ``STEP``,
+        ``STL`` as asked for, and ``checks.json``.
+    """
+    return ["outline", "checks",
+            "locking play" + (" + clearance search" if args.clearance_search else ""),
+            "DXF", "SVG", *(() if args.no_animation else ("GIF",)),
+            *(("STEP",) if args.step else ()), *(("STL",) if args.stl else ()), "checks.json"]
 
 
 def _write(g: Any, model: Any, report: Any, out: Path, args: argparse.Namespace,
-           alpha: float | None) -> None:
+           alpha: float | None, bar: Any) -> None:
     from ..cad import dxf_export, svg_export
     from ..io import write_json
 
     sheet = g.drawing_sheet(args.design)
+    bar.phase("DXF")
     written = [dxf_export.write_wheel_dxf(model, out / "wheel.dxf", **sheet),
                dxf_export.write_driver_dxf(model, out / "driver.dxf", **sheet),
                dxf_export.write_assembly_dxf(model, out / "assembly.dxf", alpha, **sheet)]
+    bar.phase("SVG")
     written += svg_export.write_svgs(model, out, alpha, **sheet)
     if not args.no_animation:
         from ..cad.animation import write_index_gif
+        bar.phase("GIF")
         written.append(write_index_gif(model, out / "index.gif", frames=args.frames))
     if args.step:
         from ..cad.step_export import write_step
+        bar.phase("STEP")
         written += write_step(model, out)
     if args.stl:
         from ..cad.stl_export import write_stls
+        bar.phase("STL")
         written += write_stls(model, out, alpha)
+    bar.phase("checks.json")
     mass = g.mass_properties(args.design)
     summary: dict[str, Any] = {
         "design_file": str(Path(args.file)),

@@ -68,7 +68,7 @@ def run(args: argparse.Namespace) -> int:
         write_json,
         write_text,
     )
-    from .progress import Progress
+    from ..progress import Progress
 
     output_dir_arg(args.out)
     g = Geneva.from_file(args.file)

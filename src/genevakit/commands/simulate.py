@@ -185,7 +185,7 @@ def run_one(g: Any, kind: str, law: str | None, label: str = "") -> tuple[Any, l
         The messages of the :class:`~genevakit.errors.GenevaWarning` raised while simulating.
     """
     from ..errors import GenevaWarning
-    from .progress import Progress
+    from ..progress import Progress
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", GenevaWarning)

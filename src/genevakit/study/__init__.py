@@ -7,7 +7,7 @@
 - :mod:`.store` -- rows on disk as chunks finish (Parquet), resume
 - :mod:`.sweep`, :mod:`.montecarlo`, :mod:`.optimize` -- the three kinds and their analysis
 - :mod:`.runner` -- :func:`run_study` and :class:`StudyResult`
-- :mod:`.progress`, :mod:`.plots`
+- :mod:`.plots` -- the figures of each kind (progress: :mod:`genevakit.progress`)
 
 ::
 

@@ -18,8 +18,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ..errors import OutputError
+from ..progress import Progress
 from .executor import Executor, auto_chunk_size, split
-from .progress import NoProgress, ProgressBar
 from .spec import StudySpec, as_spec
 from .store import Store
 
@@ -49,7 +49,7 @@ class Batch:
         Where the records are kept (and reused from).
     executor : Executor
         Where the chunks run.
-    progress : ProgressBar or NoProgress
+    progress : ~genevakit.progress.Progress
         Updated with the number of records of each finished chunk.
     chunk_size : int, optional
         Evaluations per chunk; None (default): :func:`~.executor.auto_chunk_size`.
@@ -236,8 +236,8 @@ def run_study(spec_or_path: StudySpec | Mapping[str, Any] | str | os.PathLike[st
         for note in store.discarded if progress else ():
             print(f"genevakit study: note: an unreadable chunk is computed again: {note}",
                   file=sys.stderr)
-        bar = (ProgressBar(total, f"study ({spec.kind})", done=min(store.reused, total))
-               if progress else NoProgress(done=store.reused))
+        bar = Progress(f"study ({spec.kind})", total, unit="eval",
+                       done=min(store.reused, total), show=progress)
         batch = Batch(spec, store, executor, bar, chunk_size or spec.chunk_size, on_chunk)
         frame, analysis = kind_module.run(spec, batch)
         n_workers = executor.n_workers
