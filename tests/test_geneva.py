@@ -261,7 +261,7 @@ def test_series_results_plot_against_the_crank_angle():
                 g.program("classic").plot(n=101)):
         assert isinstance(fig, Figure)
         ax = fig.axes[0]
-        assert "crank angle" in ax.get_xlabel() and "deg/s$^2$" in ax.get_ylabel()
+        assert "crank angle" in ax.get_xlabel() and "[deg/s²]" in ax.get_ylabel()
 
 
 _PROPERTIES = sorted(n for n, m in vars(Geneva).items() if isinstance(m, property))

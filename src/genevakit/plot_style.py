@@ -398,7 +398,7 @@ def legend(target: Any, *, where: str = "right", ncols: int = 1,
     kw: dict[str, Any] = {"fontsize": SMALL_PT, "ncols": ncols, "title": title,
                           "title_fontsize": SMALL_PT, "frameon": False}
     if isinstance(target, Figure):
-        kw["loc"] = "outside lower center" if where == "below" else "outside right upper"
+        kw["loc"] = "outside lower center" if where == "below" else "outside right center"
         return target.legend(handles, labels, **kw)
     return target.legend(handles, labels, loc="upper left", bbox_to_anchor=(1.02, 1.0),
                          borderaxespad=0.0, **kw)

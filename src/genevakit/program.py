@@ -242,36 +242,46 @@ class MotionProgram:
         """
         return self.at_crank_angle(np.linspace(-self.design.alpha0, self.design.alpha0, n))
 
-    def plot(self, n: int = 2001) -> Any:
+    def plot(self, n: int = 2001, *, name: str | None = None, law: str | None = None) -> Any:
         """The wheel's acceleration over the engagement against the crank angle.
 
-        A Matplotlib Figure outside pyplot: no backend is chosen (it shows in a notebook;
-        :func:`genevakit.plotting.motion_figure` draws all four derivatives).
+        A Matplotlib Figure outside pyplot in the style of :mod:`genevakit.plot_style`: no
+        backend is chosen (it shows in a notebook; :func:`genevakit.plotting.motion_figure`
+        draws all four derivatives).
 
         Parameters
         ----------
         n : int, optional
             Number of crank angles from -alpha0 to alpha0, ends included. Default 2001.
+        name : str or None, optional
+            The design's name for the title. Default None.
+        law : str or None, optional
+            The combined slot's law, for the title and the colour. Default None.
 
         Returns
         -------
         matplotlib.figure.Figure
-            eps2 [deg/s^2] vs crank angle alpha [deg], the junctions +-alpha_p dotted.
+            eps2 [deg/s²] vs crank angle alpha [deg], the junctions +-alpha_p dotted.
         """
-        from matplotlib.figure import Figure
+        from . import plot_style as ps
 
         st = self.sample(n)
-        fig = Figure(figsize=(8.0, 4.0), layout="constrained")
+        fig = ps.new_figure(8.0, 4.2)
         ax = fig.subplots()
-        ax.plot(np.degrees(st.alpha), np.degrees(st.eps2), lw=1.0, label=self.kind)
+        colour = ps.law_colour("classic" if self.kind == "classic" else (law or self.kind))
+        ax.plot(np.degrees(st.alpha), np.degrees(st.eps2), color=colour, lw=1.4,
+                label=self.kind)
         if self.curved:
             for sign in (-1, 1):
-                ax.axvline(sign * self.design.junction_angle_deg, color="0.6", lw=0.8, ls=":")
-        ax.set_xlabel("crank angle alpha [deg]")
-        ax.set_ylabel("wheel acceleration eps2 [deg/s$^2$]")
-        ax.grid(True, alpha=0.3)
-        ax.set_title(f"{self.kind} motion program, z = {self.design.slots}, n1 = "
-                     f"{self.design.crank_speed_rpm:g} rpm")
+                ax.axvline(sign * self.design.junction_angle_deg, color=ps.REFERENCE_COLOUR,
+                           lw=0.8, ls=":", label="junctions +-alpha_p" if sign > 0 else None)
+        ax.set_xlabel(ps.axis_label("crank angle alpha", "deg"))
+        ax.set_ylabel(ps.axis_label("wheel acceleration eps2", "deg/s^2"))
+        ps.style_axes(ax)
+        ps.legend(ax)
+        ax.set_title(ps.title(f"{self.kind} motion program, z = {self.design.slots}, n1 = "
+                              f"{self.design.crank_speed_rpm:g} rpm", name,
+                              law if self.kind != "classic" else None))
         return fig
 
 

@@ -179,7 +179,8 @@ def run(args: argparse.Namespace) -> int:
     with output_set(args.out, f"compare-{stem}", **design_stamp(args.file)) as out:
         write_json(out / f"{stem}_compare.json", data)
         if not args.no_plots:
-            save_figure(plots.plot_comparison(results), out / f"{stem}_compare.png", dpi=120)
+            save_figure(plots.plot_comparison(results, name=stem, law=law or g.law_name),
+                        out / f"{stem}_compare.png", dpi=120)
         if margin is not None:
             for kind in KINDS:
                 run_anti_backlash(g, kind, law, margin, out / f"{stem}_{kind}")

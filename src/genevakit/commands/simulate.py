@@ -236,8 +236,9 @@ def run(args: argparse.Namespace) -> int:
         write_csv(f"{base}_dynamics.csv", res.to_columns(), fmt="%.15g")
         write_json(f"{base}_metrics.json", res.to_dict())
         if not args.no_plots:
-            save_figure(plots.plot_acceleration(res), f"{base}_accel.png", dpi=120)
-            save_figure(plots.plot_contact_force(res), f"{base}_force.png", dpi=120)
+            tag: dict[str, Any] = {"name": Path(args.file).stem, "law": law or g.law_name}
+            save_figure(plots.plot_acceleration(res, **tag), f"{base}_accel.png", dpi=120)
+            save_figure(plots.plot_contact_force(res, **tag), f"{base}_force.png", dpi=120)
         if margin is not None:
             run_anti_backlash(g, args.design, law, margin, base)
     for f in out.written:

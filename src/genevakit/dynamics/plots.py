@@ -1,11 +1,15 @@
 """Figures of the clearance dynamics (Matplotlib; computing stays in the other modules).
 
-- :func:`plot_acceleration`: wheel acceleration eps2 vs time, the paper's Fig. 3 / Fig. 4, with
-  the motion program's eps2 and the metric windows;
-- :func:`plot_contact_force`: normal and friction force vs time, flank in contact;
+- :func:`plot_acceleration`: wheel acceleration eps2 vs crank angle, the paper's Fig. 3 /
+  Fig. 4, with the motion program's eps2 and the metric windows;
+- :func:`plot_contact_force`: normal and friction force vs crank angle, flank in contact;
 - :func:`plot_comparison`: classic vs combined overlaid (acceleration and contact force).
 
-Each returns the figure; save it with :func:`genevakit.io.save_figure` (atomic, closes it).
+The x axis is the crank angle alpha [deg], as in the report, with the time since pin entry
+[s] on the top axis (alpha = omega1 t - alpha0). Colours and lines follow
+:mod:`genevakit.plot_style`: one hue per slot law; the result with clearance dark and thin,
+the motion program (rigid, no clearance) light and wide beneath it. Each function returns the
+figure; save it with :func:`genevakit.io.save_figure` (atomic, closes it).
 """
 
 from __future__ import annotations
@@ -16,51 +20,56 @@ from typing import Any
 
 import numpy as np
 
-from ..plotting import new_figure
+from .. import plot_style as ps
 from ..units import MM_PER_M
 from .result import DynamicsResult
 
-_COLOURS = {"classic": "tab:red", "combined": "tab:blue"}
+
+def _law(kind: str, law: str | None) -> str:
+    return "classic" if kind == "classic" else (law or kind)
 
 
-def _figure(rows: int = 1) -> tuple[Any, Any]:
-    fig = new_figure(figsize=(9.0, 3.4 * rows))
-    axes = fig.subplots(rows, 1, sharex=True, squeeze=False)
-    return fig, axes[:, 0]
+def _label(kind: str, law: str | None) -> str:
+    return kind if kind == "classic" or law is None or law == kind else f"{kind} ({law} law)"
+
+
+def _time_axis(ax: Any, res: DynamicsResult) -> None:
+    """The time since pin entry [s] on the top axis of a crank-angle axis [deg]."""
+    a0, w1 = math.degrees(res.design.alpha0), math.degrees(res.design.omega1)
+    top = ax.secondary_xaxis("top", functions=(lambda deg: (deg + a0) / w1,
+                                               lambda t: t * w1 - a0))
+    top.set_xlabel(ps.axis_label("time since pin entry", "s"), fontsize=ps.TEXT_PT)
+    top.tick_params(labelsize=ps.TEXT_PT)
 
 
 def _windows(ax: Any, res: DynamicsResult) -> None:
-    """Shade the metric windows: entry (eps_a), reversal (eps_c) and exit (eps_b)."""
+    """Shade the metric windows: entry (eps_a) and reversal (eps_c)."""
     mt = res.metrics
-    a0, w1 = res.design.alpha0, res.design.omega1
-
-    def t(deg: float) -> float:
-        return (math.radians(deg) + a0) / w1
-
     spans = [(mt.first_contact_deg, mt.entry_settled_deg, "eps_a"),
              (mt.flank_switch_deg, mt.reversal_settled_deg, "eps_c")]
     for start, end, label in spans:
         if math.isfinite(start) and math.isfinite(end):
-            ax.axvspan(t(start), t(end), color="0.85", alpha=0.5, lw=0)
-            ax.annotate(label, (t(start), 0.02), xycoords=("data", "axes fraction"),
-                        fontsize=7, color="0.35")
+            ax.axvspan(start, end, color="0.85", alpha=0.5, lw=0, zorder=0)
+            ax.annotate(label, (start, 0.02), xycoords=("data", "axes fraction"),
+                        xytext=(2, 0), textcoords="offset points", fontsize=ps.SMALL_PT,
+                        color="0.3")
 
 
 def _events(ax: Any, res: DynamicsResult) -> None:
     mt = res.metrics
-    a0, w1 = res.design.alpha0, res.design.omega1
     for name, deg in (("first contact", mt.first_contact_deg),
                       ("flank switch", mt.flank_switch_deg),
                       ("last contact", mt.last_contact_deg)):
         if math.isfinite(deg):
-            t = (math.radians(deg) + a0) / w1
-            ax.axvline(t, color="0.6", lw=0.8, ls=":")
-            ax.annotate(name, (t, 1.0), xycoords=("data", "axes fraction"), fontsize=7,
-                        rotation=90, va="top", ha="right", color="0.4")
+            ax.axvline(deg, color=ps.REFERENCE_COLOUR, lw=0.8, ls=":")
+            ax.annotate(name, (deg, 0.98), xycoords=("data", "axes fraction"),
+                        fontsize=ps.SMALL_PT, rotation=90, va="top", ha="right",
+                        color="0.35")
 
 
-def plot_acceleration(res: DynamicsResult, *, nominal: bool = True) -> Any:
-    """eps2 [deg/s^2] vs time [s] (Fig. 3: classic, Fig. 4: combined).
+def plot_acceleration(res: DynamicsResult, *, nominal: bool = True, name: str | None = None,
+                      law: str | None = None) -> Any:
+    """eps2 [deg/s²] vs crank angle [deg] (Fig. 3: classic, Fig. 4: combined).
 
     Parameters
     ----------
@@ -68,92 +77,125 @@ def plot_acceleration(res: DynamicsResult, *, nominal: bool = True) -> Any:
         A simulated index motion.
     nominal : bool, optional
         Also draw the motion program's acceleration (default True).
+    name : str or None, optional
+        The design's name for the title (e.g. its file's stem). Default None.
+    law : str or None, optional
+        The combined slot's law, for the title, the legend and its colour. Default None.
 
     Returns
     -------
     matplotlib.figure.Figure
         The acceleration with the contact events and the impact windows marked.
     """
-    fig, (ax,) = _figure()
-    colour = _COLOURS.get(res.kind, "k")
-    ax.plot(res.t, np.degrees(res.eps2), color=colour, lw=0.9, label=f"{res.kind}, e = "
-            f"{res.design.clearance_mm:g} mm")
+    fig = ps.new_figure(9.0, 4.6)
+    ax = fig.subplots()
+    colour = ps.law_colour(_law(res.kind, law))
+    x = np.degrees(res.alpha)
+    ax.plot(x, np.degrees(res.eps2), label=f"{_label(res.kind, law)}, e = "
+            f"{res.design.clearance_mm:g} mm", **ps.model_style(colour, "dynamic"))
     if nominal:
-        ax.plot(res.t, np.degrees(res.eps2_nominal), color="k", lw=0.8, ls="--",
-                label="motion program (no clearance)")
+        ax.plot(x, np.degrees(res.eps2_nominal), label="motion program (no clearance)",
+                **ps.model_style(colour, "kinetostatic"))
     _events(ax, res)
     _windows(ax, res)
     mt = res.metrics
-    ax.set_title(f"Wheel acceleration, {res.kind}: eps_a {mt.eps_a_deg_s2:.0f}, eps_b "
-                 f"{mt.eps_b_deg_s2:.0f}, eps_c {mt.eps_c_deg_s2:.0f}, eps_d "
-                 f"{mt.eps_d_deg_s2:.0f} deg/s^2", fontsize=9)
-    ax.set_xlabel("time since pin entry [s]  (shaded: impact windows, see metrics)")
-    ax.set_ylabel("eps2 [deg/s^2]")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="upper center")
-    fig.tight_layout()
+    ax.set_title(f"eps_a {mt.eps_a_deg_s2:.0f}, eps_b {mt.eps_b_deg_s2:.0f}, eps_c "
+                 f"{mt.eps_c_deg_s2:.0f}, eps_d {mt.eps_d_deg_s2:.0f} "
+                 f"{ps.unit_text('deg/s^2')} (shaded: impact windows)")
+    ax.set_xlabel(ps.axis_label("crank angle alpha", "deg"))
+    ax.set_ylabel(ps.axis_label("wheel acceleration eps2", "deg/s^2"))
+    ps.style_axes(ax)
+    _time_axis(ax, res)
+    ps.legend(fig, where="below", ncols=2)
+    ps.suptitle(fig, ps.title(f"wheel acceleration with clearance, {res.kind} slot", name,
+                              law if res.kind != "classic" else None))
     return fig
 
 
-def plot_contact_force(res: DynamicsResult) -> Any:
-    """Normal and friction force [N] and the flank in contact vs time [s].
+def plot_contact_force(res: DynamicsResult, *, name: str | None = None,
+                       law: str | None = None) -> Any:
+    """Normal and friction force [N] and the penetration [mm] vs crank angle [deg].
 
     Parameters
     ----------
     res : DynamicsResult
         A simulated index motion.
+    name : str or None, optional
+        The design's name for the title (e.g. its file's stem). Default None.
+    law : str or None, optional
+        The combined slot's law, for the title. Default None.
 
     Returns
     -------
     matplotlib.figure.Figure
         Two plots: the forces [N], and the penetration [mm] (< 0: the gap).
     """
-    fig, (ax, ax2) = _figure(2)
-    ax.plot(res.t, res.normal_force, color="tab:purple", lw=0.9, label="normal force")
-    ax.plot(res.t, res.friction_force, color="tab:green", lw=0.9,
+    fig = ps.new_figure(9.0, 6.8)
+    ax, ax2 = fig.subplots(2, 1, sharex=True)
+    x = np.degrees(res.alpha)
+    ax.plot(x, res.normal_force, color="#6a3d9a", lw=1.0, label="normal force")
+    ax.plot(x, res.friction_force, color="#33a02c", lw=1.0, ls="--",
             label="friction force on the pin (along t)")
     _events(ax, res)
-    ax.set_ylabel("force [N]")
-    ax.set_title(f"Contact forces, {res.kind} (peak {res.metrics.peak_contact_force_N:.4g} N)",
-                 fontsize=9)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    ax2.plot(res.t, res.penetration * MM_PER_M, color="0.3", lw=0.9)
+    ax.set_ylabel(ps.axis_label("force", "N"))
+    ax.set_title(f"peak normal force {res.metrics.peak_contact_force_N:.4g} N")
+    ps.style_axes(ax)
+    _time_axis(ax, res)
+    ax2.plot(x, res.penetration * MM_PER_M, color="0.3", lw=1.0,
+             label="penetration (< 0: the gap)")
     ax2.axhline(0.0, color="k", lw=0.5)
-    ax2.set_ylabel("penetration [mm]\n(< 0: gap)")
-    ax2.set_xlabel("time since pin entry [s]")
-    ax2.grid(alpha=0.3)
-    fig.tight_layout()
+    ax2.set_ylabel(ps.axis_label("penetration", "mm"))
+    ax2.set_xlabel(ps.axis_label("crank angle alpha", "deg"))
+    ps.style_axes(ax2)
+    ps.legend(fig, where="below", ncols=3)
+    ps.suptitle(fig, ps.title(f"contact forces, {res.kind} slot", name,
+                              law if res.kind != "classic" else None))
     return fig
 
 
-def plot_comparison(results: Mapping[str, DynamicsResult]) -> Any:
+def plot_comparison(results: Mapping[str, DynamicsResult], *, name: str | None = None,
+                    law: str | None = None) -> Any:
     """Overlay of several results (e.g. classic vs combined): eps2 and normal force.
 
     Parameters
     ----------
     results : mapping of str to DynamicsResult
-        Label (a slot kind, or any) to its simulated index motion.
+        Label (a slot kind, a law's name, or any) to its simulated index motion.
+    name : str or None, optional
+        The design's name for the title (e.g. its file's stem). Default None.
+    law : str or None, optional
+        The law of the ``"combined"`` entry, for the title, the legend and its colour.
+        Default None.
 
     Returns
     -------
     matplotlib.figure.Figure
-        Two plots over time [s]: eps2 [deg/s^2] with the programs dashed, and the normal
-        force [N].
+        Two plots over the crank angle [deg] (time [s] on top): eps2 [deg/s²] with the
+        motion programs light and wide beneath, and the normal force [N].
     """
-    fig, (ax, ax2) = _figure(2)
-    for i, (label, res) in enumerate(results.items()):
-        # one colour per run (two runs of the combined slot, of two laws, apart)
-        colour = _COLOURS.get(label, f"C{i + 2}")
-        ax.plot(res.t, np.degrees(res.eps2), lw=0.9, color=colour, label=label)
-        ax.plot(res.t, np.degrees(res.eps2_nominal), lw=0.7, ls="--", color=colour)
-        ax2.plot(res.t, res.normal_force, lw=0.9, color=colour, label=label)
-    ax.set_ylabel("eps2 [deg/s^2]")
-    ax.set_title("Wheel acceleration with clearance (dashed: motion programs)", fontsize=9)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    ax2.set_ylabel("normal force [N]")
-    ax2.set_xlabel("time since pin entry [s]")
-    ax2.grid(alpha=0.3)
-    fig.tight_layout()
+    fig = ps.new_figure(9.0, 7.0)
+    ax, ax2 = fig.subplots(2, 1, sharex=True)
+    laws = [_law(label, law) if label in ("classic", "combined") else label
+            for label in results]
+    colours = ps.series_colours(laws)
+    for (label, res), colour in zip(results.items(), colours, strict=True):
+        text = _label(label, law) if label in ("classic", "combined") else label
+        x = np.degrees(res.alpha)
+        ax.plot(x, np.degrees(res.eps2_nominal), label=f"{text}, motion program",
+                **ps.model_style(colour, "kinetostatic"))
+        ax.plot(x, np.degrees(res.eps2), label=f"{text}, with clearance",
+                **ps.model_style(colour, "dynamic"))
+        ax2.plot(x, res.normal_force, label=f"{text}, with clearance",
+                 **ps.model_style(colour, "dynamic"))
+    first = next(iter(results.values()))
+    ax.set_ylabel(ps.axis_label("wheel acceleration eps2", "deg/s^2"))
+    ps.style_axes(ax)
+    _time_axis(ax, first)
+    ax2.set_ylabel(ps.axis_label("normal force", "N"))
+    ax2.set_xlabel(ps.axis_label("crank angle alpha", "deg"))
+    ps.style_axes(ax2)
+    ps.legend(fig, where="below", ncols=2)
+    e = first.design.clearance_mm
+    ps.suptitle(fig, ps.title(f"{' vs '.join(results)} with clearance e = {e:g} mm", name,
+                              law))
     return fig

@@ -227,37 +227,48 @@ class DynamicsResult:
         cols = self.to_columns()
         return pd.DataFrame(cols, index=pd.Index(cols["time_s"], name="t_s"))
 
-    def plot(self, *, nominal: bool = True) -> Any:
+    def plot(self, *, nominal: bool = True, name: str | None = None,
+             law: str | None = None) -> Any:
         """The wheel's acceleration during the index motion against the crank angle.
 
-        A Matplotlib Figure outside pyplot: no backend is chosen (it shows in a notebook;
-        :mod:`genevakit.dynamics.plots` has the figures against time).
+        A Matplotlib Figure outside pyplot in the style of :mod:`genevakit.plot_style`: no
+        backend is chosen (it shows in a notebook; :mod:`genevakit.dynamics.plots` has the
+        figures with the contact events and forces).
 
         Parameters
         ----------
         nominal : bool, optional
-            Also draw the motion program's acceleration, dashed (default True).
+            Also draw the motion program's acceleration, light and wide (default True).
+        name : str or None, optional
+            The design's name for the title. Default None.
+        law : str or None, optional
+            The combined slot's law, for the title and the colour. Default None.
 
         Returns
         -------
         matplotlib.figure.Figure
-            eps2 [deg/s^2] vs crank angle alpha [deg].
+            eps2 [deg/s²] vs crank angle alpha [deg].
         """
-        from ..plotting import new_figure
+        from .. import plot_style as ps
 
-        fig = new_figure(figsize=(8.0, 4.0), layout="constrained")
+        fig = ps.new_figure(8.0, 4.2)
         ax = fig.subplots()
         alpha_deg = np.degrees(self.alpha)
-        ax.plot(alpha_deg, np.degrees(self.eps2), lw=0.9,
-                label=f"{self.kind}, e = {self.design.clearance_mm:g} mm")
+        colour = ps.law_colour("classic" if self.kind == "classic" else (law or self.kind))
+        ax.plot(alpha_deg, np.degrees(self.eps2),
+                label=f"{self.kind}, e = {self.design.clearance_mm:g} mm",
+                **ps.model_style(colour, "dynamic"))
         if nominal:
-            ax.plot(alpha_deg, np.degrees(self.eps2_nominal), color="k", lw=0.8, ls="--",
-                    label="motion program (no clearance)")
-        ax.set_xlabel("crank angle alpha [deg]")
-        ax.set_ylabel("wheel acceleration eps2 [deg/s$^2$]")
-        ax.grid(True, alpha=0.3)
-        ax.legend(loc="upper right")
-        ax.set_title(f"Wheel acceleration, {self.kind}, J = {self.inertia:.4g} kg m^2")
+            ax.plot(alpha_deg, np.degrees(self.eps2_nominal),
+                    label="motion program (no clearance)",
+                    **ps.model_style(colour, "kinetostatic"))
+        ax.set_xlabel(ps.axis_label("crank angle alpha", "deg"))
+        ax.set_ylabel(ps.axis_label("wheel acceleration eps2", "deg/s^2"))
+        ps.style_axes(ax)
+        ps.legend(ax)
+        ax.set_title(ps.title(f"wheel acceleration, {self.kind} slot, J = "
+                              f"{self.inertia:.4g} {ps.unit_text('kg m^2')}", name,
+                              law if self.kind != "classic" else None))
         return fig
 
     # --- derived series -------------------------------------------------------------------
