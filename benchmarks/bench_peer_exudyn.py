@@ -12,7 +12,9 @@ an ``ObjectGenericODE2`` of mass matrix [[J]] whose ``forceUserFunction`` (plain
 torque of the pin on the wheel; the crank is prescribed (its angle is -alpha0 + omega1 t in
 that function). Exudyn integrates it with its C++ DOPRI5 (adaptive, explicit; absolute and
 relative tolerance both ``tol``, the largest step genevakit's 0.5 deg of crank), every step
-recorded by a node sensor. Its Table 2 metrics come from genevakit's definitions applied to
+recorded by a node sensor. The same torque as an Exudyn *symbolic* user function (an
+expression tree Exudyn evaluates in C++, no Python call per evaluation) is timed beside it at
+two tolerances. Exudyn's Table 2 metrics come from genevakit's definitions applied to
 Exudyn's steps (:func:`genevakit.dynamics.metrics.compute_metrics` on a result built from the
 states Exudyn computed; without a continuous extension the extremes are refined by the
 parabola through the samples, as for the solve_ivp reference).
@@ -20,7 +22,8 @@ parabola through the samples, as for the solve_ivp reference).
 Printed: (a) the two torque functions over random states near the motion; (b) eps_a and eps_c
 of both converged runs; the work-precision of both against one reference (genevakit at 1e-11),
 timed round by round (every contender once per round, best and median of the rounds); and
-the time ratios at <= 1 % and <= 0.1 % error on both eps_a and eps_c. What is timed:
+the time ratios at <= 1 % and <= 0.1 % error on both eps_a and eps_c (the cheapest run of each
+contender within the error; Exudyn's of either user function). What is timed:
 genevakit: a new ``Geneva(**keys, dynamics={...})`` -> ``.simulate("classic")`` ->
 ``.metrics`` (eps_a, eps_c read); Exudyn: a new ``SystemContainer`` with the node, the object
 and two sensors, ``Assemble``, ``SolveDynamic`` and the recorded steps as arrays (its metrics
@@ -55,6 +58,8 @@ SKIPPED = 77
 #: half decades for both, so that neither's cheapest run within an error is missed by far
 GENEVAKIT_TOLERANCES = (1e-2, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 1e-6, 1e-7, 1e-8)
 EXUDYN_TOLERANCES = (1e-4, 1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 3e-8, 1e-8, 1e-9)
+#: the same model with the torque as a symbolic (C++) user function, at these tolerances
+SYMBOLIC_TOLERANCES = (1e-6, 3e-7)
 #: the reference run's tolerance (genevakit), checked against Exudyn at its tightest
 REFERENCE_TOLERANCE = 1e-11
 EXUDYN_TIGHTEST = 1e-12
@@ -195,13 +200,72 @@ class ExudynSetup:
         self.t_end, self.h_max, self.h_min = prob.t_end, prob.h_max, prob.h_min  # [s]
 
 
+def symbolic_force(mbs: Any, tq: PinTorque) -> Any:
+    """The pin torque as an Exudyn *symbolic* user function (an expression tree evaluated in
+    C++, no Python call per evaluation) for ``ObjectGenericODE2``'s ``forceUserFunction``:
+    :class:`PinTorque`'s equations with ``IfThenElse`` for its branches (evaluated lazily, as
+    ``if``)."""
+    import exudyn as exu
+
+    es = exu.symbolic  # type: ignore[attr-defined]  # (not in its stubs)
+
+    def real(x: Any) -> Any:
+        return x if isinstance(x, es.Real) else es.Real(float(x))
+
+    def if_else(c: Any, a: Any, b: Any) -> Any:
+        return es.IfThenElse(real(c), real(a), real(b))
+
+    def step(x: Any, x0: float, h0: float, x1: float, h1: float) -> Any:
+        s = (x - x0) / (x1 - x0)
+        return if_else(x <= x0, h0, if_else(x >= x1, h1,
+                                              h0 + (h1 - h0) * s * s * (3.0 - 2.0 * s)))
+
+    def mu(v: Any) -> Any:
+        av = es.abs(v)
+        slid = if_else(av < tq.vd, step(av, tq.vs, tq.mus, tq.vd, tq.mud), tq.mud)
+        return if_else(av <= tq.vs, step(v, -tq.vs, tq.mus, tq.vs, -tq.mus),
+                       if_else(v > 0.0, -slid, slid))
+
+    t, q, q_t = es.Real("t", 0.0), es.Vector("q", [0.0]), es.Vector("q_t", [0.0])
+    recording = es.GetRecording()
+    es.SetRecording(True)
+    al = -tq.alpha0 + tq.w1 * t
+    sa, ca = es.sin(al), es.cos(al)
+    pfx, pfy = tq.a - tq.b * ca, tq.b * sa
+    vfx, vfy = tq.w1 * tq.b * sa, tq.w1 * tq.b * ca
+    beta, omega = q[0], q_t[0]
+    cb, sb = es.cos(beta), es.sin(beta)
+    px, py = pfx * cb + pfy * sb, -pfx * sb + pfy * cb
+    vpx, vpy = vfx * cb + vfy * sb, -vfx * sb + vfy * cb
+    vx, vy = vpx + omega * py, vpy - omega * px
+    side = if_else(py > -py, 1.0, -1.0)
+    delta = side * py - 0.5 * tq.e
+    fn = es.max(tq.k * es.pow(delta, tq.n)
+                + step(delta, 0.0, 0.0, tq.dmax, tq.cmax) * (side * vy), real(0.0))
+    lever = tq.r - delta
+    ft = mu(-side * vx + (-tq.w1 - omega) * lever) * fn if tq.friction else 0.0
+    torque = px * (fn * side) - (py + lever * side) * (ft * side)
+    total = if_else(px <= tq.rho_mouth * (1.0 + 1e-12), if_else(delta > 0.0, torque, 0.0),
+                    0.0) - tq.tres * step(omega, -tq.wres, -1.0, tq.wres, 1.0) \
+        - tq.cvisc * omega
+    es.SetRecording(recording)
+    record = {"functionName": "forceUserFunction",
+              "argList": [mbs, t, es.Real("itemNumber", 0), q, q_t],
+              "argTypeList": ["MainSystem", "Real", "Index", "StdVector", "StdVector"],
+              "returnValue": es.Vector([total]), "returnType": "StdVector"}
+    fn_ = es.UserFunction()
+    fn_.SetUserFunctionFromDict(mbs, record, "forceUserFunction", None, "ObjectGenericODE2")
+    return fn_
+
+
 def build_exudyn(setup: ExudynSetup, tolerance: float,
-                 torque: Callable[[float, float, float], float] | None = None
-                 ) -> tuple[Any, Any, Any, list[Any]]:
+                 torque: Callable[[float, float, float], float] | None = None,
+                 symbolic: bool = False) -> tuple[Any, Any, Any, list[Any], Any]:
     """The Exudyn model of the case, assembled, and its settings for DOPRI5 at ``tolerance``
     (absolute and relative) from pin entry to the mouth: (the system container, its system,
-    the simulation settings, the two sensors). ``torque`` replaces ``setup.torque`` (e.g. to
-    count its calls)."""
+    the simulation settings, the two sensors, the user function). ``torque`` replaces
+    ``setup.torque`` (e.g. to count its calls); ``symbolic``: the torque as a symbolic user
+    function (:func:`symbolic_force`) instead of a Python one."""
     import exudyn as exu
     from exudyn.itemInterface import NodeGenericODE2, ObjectGenericODE2, SensorNode
 
@@ -212,9 +276,10 @@ def build_exudyn(setup: ExudynSetup, tolerance: float,
                                        initialCoordinates=[setup.beta0],
                                        initialCoordinates_t=[setup.omega0]))
 
-    def force(mbs: Any, t: float, item: int, q: Any, q_t: Any) -> list[float]:
+    def python_force(mbs: Any, t: float, item: int, q: Any, q_t: Any) -> list[float]:
         return [tq(t, q[0], q_t[0])]  # M q'' = f
 
+    force = symbolic_force(mbs, setup.torque) if symbolic else python_force
     mbs.AddObject(ObjectGenericODE2(nodeNumbers=[node], massMatrix=[[setup.inertia]],
                                     forceUserFunction=cast(Any, force)))
     kinds = (exu.OutputVariableType.Coordinates, exu.OutputVariableType.Coordinates_t)
@@ -233,13 +298,14 @@ def build_exudyn(setup: ExudynSetup, tolerance: float,
     ss.solution.file.write = False
     ss.solution.sensors.writePeriod = 0.0  # every step
     ss.show.computationTime = False
-    return sc, mbs, ss, sensors
+    return sc, mbs, ss, sensors, force
 
 
 def run_exudyn(setup: ExudynSetup, tolerance: float,
-               torque: Callable[[float, float, float], float] | None = None) -> ExudynRun:
+               torque: Callable[[float, float, float], float] | None = None,
+               symbolic: bool = False) -> ExudynRun:
     """Build the Exudyn model (:func:`build_exudyn`), integrate it and read its steps."""
-    _sc, mbs, ss, sensors = build_exudyn(setup, tolerance, torque)
+    _sc, mbs, ss, sensors, _force = build_exudyn(setup, tolerance, torque, symbolic)
     if not mbs.SolveDynamic(ss):
         raise RuntimeError(f"Exudyn's DOPRI5 failed at tolerance {tolerance:g}")
     q, v = (np.asarray(mbs.GetSensorStoredData(s)) for s in sensors)
@@ -325,6 +391,18 @@ def torque_agreement(g: Any, count: int = 20_000) -> dict[str, float]:
             "peak_torque_N_m": float(np.abs(ours).max())}
 
 
+def symbolic_agreement(g: Any, count: int = 2_000) -> float:
+    """The symbolic user function (:func:`symbolic_force`, evaluated by Exudyn) against the
+    Python one at ``count`` random states: the largest difference relative to the largest
+    torque. [-]"""
+    setup = ExudynSetup(g)
+    _sc, mbs, _ss, _sensors, force = build_exudyn(setup, 1e-6, symbolic=True)
+    states = random_states(g, count, seed=2)
+    ours = np.array([setup.torque(*s) for s in states])
+    theirs = np.array([force.Evaluate(mbs, s[0], 0, [s[1]], [s[2]])[0] for s in states])
+    return float(np.abs(theirs - ours).max() / np.abs(ours).max())
+
+
 def exudyn_metrics(g: Any, run: ExudynRun) -> Any:
     """genevakit's Table 2 metrics (:class:`~genevakit.dynamics.metrics.DynamicsMetrics`) of
     Exudyn's trajectory: the diagnostics of genevakit's right-hand side at Exudyn's steps,
@@ -387,7 +465,9 @@ def main(argv: list[str] | None = None) -> int:
           f"{agree['peak_torque_N_m']:.3g} N m): largest relative difference in contact "
           f"{agree['max_rel_in_contact']:.1e}, largest difference / peak "
           f"{agree['max_abs_over_peak']:.1e}, zero together elsewhere: "
-          f"{'yes' if agree['zero_agree'] else 'NO'}")
+          f"{'yes' if agree['zero_agree'] else 'NO'}; the symbolic user function vs the "
+          f"Python one, 2000 other states: largest difference / peak "
+          f"{symbolic_agreement(g):.1e}")
     ref = genevakit_metrics(REFERENCE_TOLERANCE)
     setup = ExudynSetup(g)
     tight_run = run_exudyn(setup, EXUDYN_TIGHTEST)
@@ -412,6 +492,13 @@ def main(argv: list[str] | None = None) -> int:
         rows[key] = ("Exudyn", tol, errors((em.eps_a_deg_s2, em.eps_c_deg_s2), ref),
                      run.t.size - 1)
         fns[key] = partial(run_exudyn, setup, tol)
+    for tol in SYMBOLIC_TOLERANCES:
+        key = f"Exudyn symbolic {tol:.0e}"
+        run = run_exudyn(setup, tol, symbolic=True)
+        em = exudyn_metrics(g, run)
+        rows[key] = ("Exudyn, symbolic", tol,
+                     errors((em.eps_a_deg_s2, em.eps_c_deg_s2), ref), run.t.size - 1)
+        fns[key] = partial(run_exudyn, setup, tol, symbolic=True)
     times = timed_rounds(fns, args.rounds)
     print(f"\nwork-precision against genevakit at {REFERENCE_TOLERANCE:g}; {args.rounds} "
           f"rounds, every row once per round in turn (best / median of the rounds):\n")
@@ -424,9 +511,11 @@ def main(argv: list[str] | None = None) -> int:
     print()
     for limit in (0.01, 0.001):
         best: dict[str, tuple[float, float, str]] = {}
-        for who in ("genevakit", "Exudyn"):
-            ok = [(min(times[k]), statistics.median(times[k]), f"{tol:.0e}")
-                  for k, (w, tol, e, _) in rows.items() if w == who and max(e) <= limit]
+        for who in ("genevakit", "Exudyn"):  # Exudyn: either user function
+            ok = [(min(times[k]), statistics.median(times[k]),
+                   f"{tol:.0e}{w.removeprefix(who)}")
+                  for k, (w, tol, e, _) in rows.items()
+                  if w.startswith(who) and max(e) <= limit]
             best[who] = min(ok) if ok else (math.inf, math.inf, "none")
         gk, ex = best["genevakit"], best["Exudyn"]
         print(f"at <= {limit * 100:g} % error on eps_a and eps_c (the cheapest such row): "

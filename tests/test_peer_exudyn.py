@@ -98,3 +98,16 @@ def test_missing_peer_extra_is_reported_as_skipped(tmp_path):
     assert "1 skipped (not measured): bench_peer_exudyn.py" in page
     assert "**SKIPPED** (not measured)" in page
     assert "| contender |" not in page  # no table: nothing measured
+
+
+def test_symbolic_torque_equals_genevakits():
+    # the symbolic user function, evaluated by Exudyn's expression tree in C++, at 1,000
+    # random states against genevakit's compiled right-hand side (same equations, double
+    # precision: round-off only)
+    setup = bench.ExudynSetup(G)
+    _sc, mbs, _ss, _sensors, force = bench.build_exudyn(setup, 1e-6, symbolic=True)
+    states = bench.random_states(G, 1_000, seed=3)
+    ours = np.array([PROB.total_inertia * DIAGNOSTICS(*s)[m.D_EPS] for s in states])
+    theirs = np.array([force.Evaluate(mbs, s[0], 0, [s[1]], [s[2]])[0] for s in states])
+    assert np.count_nonzero(ours) > 100
+    assert np.abs(theirs - ours).max() <= 1e-9 * np.abs(ours).max()
