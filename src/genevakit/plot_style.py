@@ -63,7 +63,7 @@ SPARE_COLOURS = ("#8c564b", "#e377c2", "#17becf", "#bcbd22", "#7f7f7f", "#000000
 #: How each model is drawn: lightness (0 the hue itself, > 0 towards white), line width,
 #: marker size and z order. Dynamic on top, thin and dark; kinetostatic beneath, wide, light.
 MODEL_STYLES: dict[str, dict[str, float]] = {
-    "dynamic": {"lighten": 0.0, "lw": 1.0, "ms": 2.5, "zorder": 3.0},
+    "dynamic": {"lighten": 0.0, "lw": 1.0, "ms": 2.2, "zorder": 3.0},
     "kinetostatic": {"lighten": 0.55, "lw": 2.8, "ms": 4.5, "zorder": 2.0},
 }
 
@@ -309,6 +309,42 @@ def law_colour(law: str) -> str:
     return LAW_COLOURS.get(law, SPARE_COLOURS[-2])
 
 
+def slot_law(kind: str, law: str | None = None) -> str:
+    """The law that colours a slot's series: ``"classic"``, else the combined slot's law.
+
+    Parameters
+    ----------
+    kind : str
+        The slot: ``"classic"``, ``"combined"`` (or another name, e.g. ``"compensated"``).
+    law : str or None, optional
+        The combined slot's law. Default None: the slot's own name stands for it.
+
+    Returns
+    -------
+    str
+        A key of :data:`LAW_COLOURS` (or the name given).
+    """
+    return "classic" if kind == "classic" else (law or kind)
+
+
+def slot_label(kind: str, law: str | None = None) -> str:
+    """A slot as legends name it: ``"classic"``, ``"combined (solved law)"``.
+
+    Parameters
+    ----------
+    kind : str
+        The slot.
+    law : str or None, optional
+        The combined slot's law. Default None: not named.
+
+    Returns
+    -------
+    str
+        The label.
+    """
+    return kind if kind == "classic" or not law or law == kind else f"{kind} ({law} law)"
+
+
 def series_colours(laws: Sequence[str]) -> list[str]:
     """One hue per series: its law's, or a spare hue where two series would share one.
 
@@ -353,8 +389,7 @@ def model_style(colour: Any, model: str, *, markers: bool = False) -> dict[str, 
     s = MODEL_STYLES[model]
     kw: dict[str, Any] = {"color": lighten(colour, s["lighten"]), "zorder": s["zorder"]}
     if markers:
-        kw.update(ls="none", marker="o" if model == "kinetostatic" else ".", ms=s["ms"],
-                  mew=0)
+        kw.update(ls="none", marker="o", ms=s["ms"], mew=0)
     else:
         kw.update(lw=s["lw"], solid_capstyle="butt")
     return kw

@@ -93,4 +93,4 @@ def _write(result: Any, out: Path, args: argparse.Namespace) -> None:
 
         for name, fn in (("torque", torque_figure), ("pressure", pressure_figure),
                          ("wear", wear_figure), ("bearings", bearing_figure)):
-            save_figure(fn(result), out / f"sizing_{name}.png", dpi=120)
+            save_figure(fn(result, name=Path(args.file).stem), out / f"sizing_{name}.png", dpi=120)

@@ -25,14 +25,6 @@ from ..units import MM_PER_M
 from .result import DynamicsResult
 
 
-def _law(kind: str, law: str | None) -> str:
-    return "classic" if kind == "classic" else (law or kind)
-
-
-def _label(kind: str, law: str | None) -> str:
-    return kind if kind == "classic" or law is None or law == kind else f"{kind} ({law} law)"
-
-
 def _time_axis(ax: Any, res: DynamicsResult) -> None:
     """The time since pin entry [s] on the top axis of a crank-angle axis [deg]."""
     a0, w1 = math.degrees(res.design.alpha0), math.degrees(res.design.omega1)
@@ -89,9 +81,9 @@ def plot_acceleration(res: DynamicsResult, *, nominal: bool = True, name: str | 
     """
     fig = ps.new_figure(9.0, 4.6)
     ax = fig.subplots()
-    colour = ps.law_colour(_law(res.kind, law))
+    colour = ps.law_colour(ps.slot_law(res.kind, law))
     x = np.degrees(res.alpha)
-    ax.plot(x, np.degrees(res.eps2), label=f"{_label(res.kind, law)}, e = "
+    ax.plot(x, np.degrees(res.eps2), label=f"{ps.slot_label(res.kind, law)}, e = "
             f"{res.design.clearance_mm:g} mm", **ps.model_style(colour, "dynamic"))
     if nominal:
         ax.plot(x, np.degrees(res.eps2_nominal), label="motion program (no clearance)",
@@ -175,11 +167,11 @@ def plot_comparison(results: Mapping[str, DynamicsResult], *, name: str | None =
     """
     fig = ps.new_figure(9.0, 7.0)
     ax, ax2 = fig.subplots(2, 1, sharex=True)
-    laws = [_law(label, law) if label in ("classic", "combined") else label
+    laws = [ps.slot_law(label, law) if label in ("classic", "combined") else label
             for label in results]
     colours = ps.series_colours(laws)
     for (label, res), colour in zip(results.items(), colours, strict=True):
-        text = _label(label, law) if label in ("classic", "combined") else label
+        text = ps.slot_label(label, law) if label in ("classic", "combined") else label
         x = np.degrees(res.alpha)
         ax.plot(x, np.degrees(res.eps2_nominal), label=f"{text}, motion program",
                 **ps.model_style(colour, "kinetostatic"))
