@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -105,3 +106,100 @@ def test_api_with_a_roller_pin() -> None:
     assert {c.name for c in ks.checks} >= {"roller_life", "roller_life_dynamic"}
     with pytest.raises(DesignError, match="a known key"):
         Geneva.from_design(design, dynamcs={"roller_pin": True})
+
+
+DRIVE = ("[sizing]\nholding_torque_N_m = 20.0\n[drive]\ngear_ratio = 20.0\nefficiency = 0.9\n"
+         "motor_inertia_kg_m2 = 1e-4\nrated_torque_N_m = 1.0\npeak_torque_N_m = 3.0\n"
+         "rated_speed_rpm = 3000.0\n")
+CHECK_LINE = re.compile(r"^  (PASS|FAIL)  (\S+)\s+(\S+) (.+?)  limit (<=|>=) (\S+) (.+?)\s+"
+                        r"margin (\S+) (.+?)\s+(\S+) % used  (.*)$")
+
+
+def _parse_table(text: str) -> tuple[dict[str, list[tuple[str, str, list[str]]]],
+                                     dict[str, list[re.Match[str]]]]:
+    """The size table read back by its columns: concern -> figure rows (quantity, unit,
+    values) and concern -> check lines (regex matches)."""
+    lines = text.splitlines()
+    head = next(i for i, x in enumerate(lines) if x.startswith("concern / quantity"))
+    ucol = lines[head].index("unit")
+    figures: dict[str, list[tuple[str, str, list[str]]]] = {}
+    checks: dict[str, list[re.Match[str]]] = {}
+    concern = ""
+    for line in lines[head + 1:]:
+        if line.startswith("sizing checks"):
+            break
+        if not line.startswith(" "):
+            concern = line
+            figures[concern], checks[concern] = [], []
+        elif (m := CHECK_LINE.match(line)) is not None:
+            checks[concern].append(m)
+        else:
+            figures[concern].append((line[:ucol].strip(), line[ucol:ucol + 8].strip(),
+                                     line[ucol + 8:].split()))
+    return figures, checks
+
+
+def test_size_table_by_concern_with_units_limits_and_margins(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    f = _with_tables(tmp_path, DRIVE)
+    assert main(["size", str(f), "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)  # stdout is the JSON document alone
+    assert main(["size", str(f)]) == 0
+    text = capsys.readouterr().out
+    figures, checks = _parse_table(text)
+    assert list(figures) == ["inputs", "crank torque", "motor", "contact (Hertz)", "pin",
+                             "bearings", "wear"]
+    units = {"kg m²", "mm", "GPa", "N m", "W", "J", "rpm", "N", "MPa", "µm", "h", ""}
+    for concern, rows in figures.items():
+        for label, unit, values in rows:
+            assert "_" not in label and unit in units, (concern, label, unit)
+            assert len(values) in (2, 4), (label, values)  # combined (and classic) columns
+    by_label = {label: (unit, values) for rows in figures.values() for label, unit, values in rows}
+
+    def number(s: str) -> float:
+        return float(s.replace("e", "E"))
+
+    # the figures are the JSON's to 4 significant figures, in the row's unit
+    unit, v = by_label["peak Hertz pressure pin/flank"]
+    assert unit == "MPa"
+    assert number(v[0]) == pytest.approx(data["peak_hertz_pressure_MPa"], rel=5e-4)
+    assert number(v[3]) == pytest.approx(data["classic_peak_hertz_pressure_dynamic_MPa"],
+                                         rel=5e-4)
+    unit, v = by_label["peak crank torque"]
+    assert unit == "N m" and number(v[1]) == pytest.approx(
+        data["peak_crank_torque_dynamic_N_m"], rel=5e-4)
+    # every check once, under its concern, in the unit of that concern's figures, with
+    # margin = limit - value (<=) or value - limit (>=) and used = value / limit
+    shown = {m.group(2): (concern, m) for concern, ms in checks.items() for m in ms}
+    assert set(shown) == {c["name"] for c in data["checks"]}
+    expect = {"contact_pressure": ("contact (Hertz)", "MPa", 1.0),
+              "pin_bending": ("pin", "MPa", 1.0), "pin_shear": ("pin", "MPa", 1.0),
+              "wear": ("wear", "µm", 1e3), "motor_peak_torque": ("motor", "N m", 1.0)}
+    for c in data["checks"]:
+        concern, m = shown[c["name"]]
+        value, vunit, rel, limit, lunit, margin, munit = (
+            m.group(3), m.group(4), m.group(5), m.group(6), m.group(7), m.group(8), m.group(9))
+        assert vunit.strip() == lunit.strip() == munit.strip()
+        assert m.group(1) == ("PASS" if c["passed"] else "FAIL") and rel == c["relation"]
+        base = c["name"].removesuffix("_dynamic")
+        if base in expect:
+            want_concern, want_unit, factor = expect[base]
+            assert concern == want_concern and vunit.strip() == want_unit
+            assert any(u == want_unit for _, u, _ in figures[concern])  # one unit per quantity
+            assert number(value) == pytest.approx(c["value"] * factor, rel=5e-4)
+        gap = number(limit) - number(value) if rel == "<=" else number(value) - number(limit)
+        assert number(margin) == pytest.approx(gap, rel=2e-3, abs=2e-3 * number(limit))
+        assert number(m.group(10)) == pytest.approx(100 * number(value) / number(limit),
+                                                    rel=5e-3)
+    assert "sizing checks (combined slot): PASS" in text
+    # the JSON: every flat figure key, the checks with their margins, the verdict
+    assert data["verdict"]["passed"] is True and "peak_motor_torque_N_m" in data
+    assert all("margin" in c and "used" in c for c in data["checks"])
+
+
+def test_size_json_is_sizing_json(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    f = _with_tables(tmp_path, "[sizing]\ndynamic = false\n")
+    out = tmp_path / "o"
+    assert main(["size", str(f), "--out", str(out), "--no-plots", "--json"]) == 0
+    printed = json.loads(capsys.readouterr().out)
+    assert printed == json.loads((out / "sizing.json").read_text())
