@@ -63,7 +63,6 @@ SYMBOLIC_TOLERANCES = (1e-6, 3e-7)
 #: the reference run's tolerance (genevakit), checked against Exudyn at its tightest
 REFERENCE_TOLERANCE = 1e-11
 EXUDYN_TIGHTEST = 1e-12
-METRICS = ("eps_a_deg_s2", "eps_c_deg_s2")
 
 
 def design_keys() -> dict[str, Any]:
@@ -455,6 +454,7 @@ def main(argv: list[str] | None = None) -> int:
         return SKIPPED
     from importlib.metadata import version
 
+    load = " / ".join(f"{x:.2f}" for x in os.getloadavg())
     g = case()
     print(f"case: {os.path.relpath(EXAMPLE)}, classic slot, J = 1 kg m^2, mouth_corner = "
           f"false, contact {g.dynamics_parameters.contact_model}, friction on; "
@@ -521,7 +521,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"at <= {limit * 100:g} % error on eps_a and eps_c (the cheapest such row): "
               f"genevakit at {gk[2]} {gk[0] * 1e3:.2f} ms, Exudyn at {ex[2]} "
               f"{ex[0] * 1e3:.2f} ms: "
-              f"{ex[0] / gk[0]:.1f}x (best), {ex[1] / gk[1]:.1f}x (median)")
+              f"{ex[0] / gk[0]:.1f}x (best), {ex[1] / gk[1]:.1f}x (the same rows' medians)")
     tol = 1e-6
     cost = exudyn_cost(setup, tol, args.rounds)
     key = f"Exudyn {tol:.0e}"
@@ -529,6 +529,8 @@ def main(argv: list[str] | None = None) -> int:
           f"the model {cost['build_s'] * 1e3:.2f} ms; {cost['calls']:.0f} calls of the Python "
           f"user function, the torque function alone {cost['torque_per_call_s'] * 1e6:.2f} us "
           f"a call ({cost['calls'] * cost['torque_per_call_s'] * 1e3:.2f} ms)")
+    print(f"load average (1 / 5 / 15 min) at the start {load}, at the end "
+          f"{' / '.join(f'{x:.2f}' for x in os.getloadavg())}")
     return 0
 
 
