@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .. import plot_style as ps
 from .spec import StudySpec
 from .sweep import ratio_columns
 
@@ -26,13 +27,19 @@ if TYPE_CHECKING:
 _LINE_METRICS = ("eps_a_deg_s2", "eps_c_deg_s2", "peak_abs_accel_deg_s2",
                  "entry_impact_speed_m_s", "eps2_max_rad_s2", "jerk_max_rad_s3")
 
+#: Most cells of a heat map that carry their value (more would not fit at 8 pt).
+MAX_CELL_NUMBERS = 120
+
+
+def _name(spec: StudySpec) -> str | None:
+    """The study's design name for the titles: its base design file's stem."""
+    return spec.base_path.stem if spec.base_path is not None else None
+
 
 def _figure(n: int, ncols: int = 3, size: tuple[float, float] = (4.2, 3.0)) -> tuple[Any, Any]:
-    from matplotlib.figure import Figure
-
     ncols = max(1, min(ncols, n))
     nrows = -(-n // ncols)
-    fig = Figure(figsize=(size[0] * ncols, size[1] * nrows), layout="constrained")
+    fig = ps.new_figure(size[0] * ncols, size[1] * nrows)
     axes = fig.subplots(nrows, ncols, squeeze=False).ravel()
     for ax in axes[n:]:
         ax.set_visible(False)
@@ -52,7 +59,8 @@ def sweep_lines(spec: StudySpec, df: pd.DataFrame) -> Any:
     Returns
     -------
     matplotlib.figure.Figure
-        One panel a metric, each in its own units, the classic slot dashed.
+        One panel a metric, each in its own units, the classic slot dashed with squares,
+        the combined solid with circles; the legend below the panels.
     """
     keys = spec.keys
     x_key, others = keys[0], list(keys[1:])
@@ -66,7 +74,7 @@ def sweep_lines(spec: StudySpec, df: pd.DataFrame) -> Any:
     else:
         labels = np.full(len(df), "")
         groups = [""]
-    group_name = ", ".join(others)
+    group_name = ", ".join(ps.quantity_label(k) for k in others)
     x_all = df[x_key].to_numpy()
     for ax, m in zip(axes, metrics + extra, strict=False):
         for gi, g in enumerate(groups):
@@ -74,31 +82,43 @@ def sweep_lines(spec: StudySpec, df: pd.DataFrame) -> Any:
             order = np.argsort(x_all[sel], kind="stable")
             x = x_all[sel][order]
             c = f"C{gi % 10}"
-            label = f"{group_name} = {g}" if g else ""
             if m in ratios:
-                ax.plot(x, ratios[m][sel][order], "-o", ms=3, color=c, label=label or None)
-                ax.set_ylabel("|combined| / |classic| eps_a")
+                ax.plot(x, ratios[m][sel][order], "-o", ms=3, color=c)
+                ax.set_ylabel(ps.axis_label("|combined| / |classic| eps_a", "-"))
                 continue
             for kind, style in (("combined", "-o"), ("classic", "--s")):
                 col = f"{kind}_{m}"
                 if col in df:
-                    text = (f"combined {label}".strip() if kind == "combined" else
-                            "classic (dashed)" if gi == 0 else None)
-                    ax.plot(x, df[col].to_numpy()[sel][order], style, ms=3, color=c,
-                            label=text)
-            ax.set_ylabel(m)
-        ax.set_xlabel(x_key)
-        ax.grid(alpha=0.3)
+                    ax.plot(x, df[col].to_numpy()[sel][order], style, ms=3, color=c)
+            ax.set_ylabel(ps.quantity_label(m))
+        ax.set_xlabel(ps.quantity_label(x_key))
+        ps.style_axes(ax)
     if len(metrics) + len(extra):
-        axes[0].legend(fontsize=6)
-    fig.suptitle(f"sweep: combined solid, classic dashed ({len(df)} points)")
+        from matplotlib.lines import Line2D
+
+        handles = [Line2D([], [], color="0.2", ls="-", marker="o", ms=3),
+                   Line2D([], [], color="0.2", ls="--", marker="s", ms=3)]
+        texts = ["combined slot", "classic slot"]
+        if others:
+            handles += [Line2D([], [], color=f"C{gi % 10}", lw=2.0) for gi in range(len(groups))]
+            texts += [f"{group_name} = {g}" for g in groups]
+        ps.legend(fig, where="below", ncols=min(5, len(texts)), handles=handles, labels=texts)
+    ps.suptitle(fig, ps.title(f"sweep: combined solid, classic dashed ({len(df)} points)",
+                              _name(spec)))
     return fig
+
+
+def _cell_text(v: float) -> str:
+    return f"{v:.0f}" if abs(v) >= 100 else f"{v:.3g}" if abs(v) >= 10 else f"{v:.2f}"
 
 
 def sweep_heatmaps(spec: StudySpec, df: pd.DataFrame) -> Any:
     """Heat maps over a two-axis sweep: the eps_a ratio, each slot's eps_a, the impact-speed ratio.
 
-    Up to four maps (then eps2_max per slot [rad/s^2]); the second axis across, the first up.
+    Up to four maps (then eps2_max per slot [rad/s²]); the second axis across, the first up.
+    The axes are labelled with the keys' words and units; each cell carries its value at
+    8 pt, in black or white by the cell's colour, up to :data:`MAX_CELL_NUMBERS` cells (the
+    colour bar alone beyond).
 
     Parameters
     ----------
@@ -110,44 +130,49 @@ def sweep_heatmaps(spec: StudySpec, df: pd.DataFrame) -> Any:
     Returns
     -------
     matplotlib.figure.Figure
-        The figure (eps_a in deg/s^2, ratios ``|combined| / |classic|``).
+        The figure (eps_a in deg/s², ratios ``|combined| / |classic|``).
     """
     kx, ky = spec.keys[1], spec.keys[0]
-    maps: list[tuple[str, np.ndarray]] = []
+    maps: list[tuple[str, str, np.ndarray]] = []
     ratios = ratio_columns(df)
     if "ratio_eps_a" in ratios:
-        maps.append(("|eps_a| combined / classic", ratios["ratio_eps_a"]))
+        maps.append(("entry spike |eps_a|, combined / classic", "-", ratios["ratio_eps_a"]))
     for kind in ("combined", "classic"):
         if f"{kind}_eps_a_deg_s2" in df:
-            maps.append((f"{kind} eps_a [deg/s^2]", df[f"{kind}_eps_a_deg_s2"].to_numpy(float)))
+            maps.append((f"{kind} slot: entry spike eps_a", "deg/s^2",
+                         df[f"{kind}_eps_a_deg_s2"].to_numpy(float)))
     if "ratio_entry_impact_speed" in ratios:
-        maps.append(("entry impact speed combined / classic",
+        maps.append(("entry impact speed, combined / classic", "-",
                      ratios["ratio_entry_impact_speed"]))
     for kind in spec.kinds:
         if len(maps) < 4 and f"{kind}_eps2_max_rad_s2" in df:
-            maps.append((f"{kind} eps2_max [rad/s^2]", df[f"{kind}_eps2_max_rad_s2"]
-                         .to_numpy(float)))
+            maps.append((f"{kind} slot: eps2_max", "rad/s^2",
+                         df[f"{kind}_eps2_max_rad_s2"].to_numpy(float)))
     maps = maps[:4]
-    fig, axes = _figure(max(len(maps), 1), ncols=2, size=(4.8, 3.6))
     xs = np.array(sorted(df[kx].unique()), dtype=float)
     ys = np.array(sorted(df[ky].unique()), dtype=float)
+    # wide enough for the cell numbers: about 0.45 in a column, 5 in a map at least
+    width = max(5.0, 1.8 + 0.45 * len(xs))
+    fig, axes = _figure(max(len(maps), 1), ncols=2, size=(width, max(3.8, 1.6 + 0.3 * len(ys))))
     xi = np.searchsorted(xs, df[kx].to_numpy(float))
     yi = np.searchsorted(ys, df[ky].to_numpy(float))
-    for ax, (title, values) in zip(axes, maps, strict=False):
+    for ax, (what, unit, values) in zip(axes, maps, strict=False):
         z = np.full((len(ys), len(xs)), np.nan)
         z[yi, xi] = values
         im = ax.imshow(z, origin="lower", aspect="auto", cmap="viridis",
                        extent=(-0.5, len(xs) - 0.5, -0.5, len(ys) - 0.5))
-        for (j, i), v in np.ndenumerate(z):
-            if np.isfinite(v):
-                ax.text(i, j, f"{v:.0f}" if abs(v) >= 100 else f"{v:.3g}", ha="center",
-                        va="center", fontsize=6, color="w")
-        ax.set_xticks(range(len(xs)), [f"{v:g}" for v in xs], fontsize=7)
-        ax.set_yticks(range(len(ys)), [f"{v:g}" for v in ys], fontsize=7)
-        ax.set_xlabel(kx)
-        ax.set_ylabel(ky)
-        ax.set_title(title, fontsize=9)
-        fig.colorbar(im, ax=ax, shrink=0.85)
+        ps.annotate_cells(ax, im, z, _cell_text, max_cells=MAX_CELL_NUMBERS)
+        ax.set_xticks(range(len(xs)), [f"{v:g}" for v in xs])
+        ax.set_yticks(range(len(ys)), [f"{v:g}" for v in ys])
+        ax.set_xlabel(ps.quantity_label(kx))
+        ax.set_ylabel(ps.quantity_label(ky))
+        ax.set_title(what)
+        ps.style_axes(ax, grid=False)
+        bar = fig.colorbar(im, ax=ax, shrink=0.9)
+        bar.set_label(ps.axis_label(what.split(": ")[-1], unit), fontsize=ps.TEXT_PT)
+        bar.ax.tick_params(labelsize=ps.TEXT_PT)
+    ps.suptitle(fig, ps.title(f"sweep over {ps.quantity_label(ky)} and "
+                              f"{ps.quantity_label(kx)}", _name(spec)))
     return fig
 
 
@@ -175,7 +200,7 @@ def mc_histograms(spec: StudySpec, df: pd.DataFrame, analysis: MonteCarloAnalysi
                  "eps_a_deg_s2", "far_flank_clearance_mm", "peak_abs_accel_deg_s2",
                  "entry_impact_speed_m_s", "eps_c_deg_s2"))]
     cols = [c for c in cols if c in df][:6]
-    fig, axes = _figure(max(len(cols), 1))
+    fig, axes = _figure(max(len(cols), 1), size=(4.4, 3.2))
     for ax, c in zip(axes, cols, strict=False):
         x = df.loc[ok, c].to_numpy(float)
         x = x[np.isfinite(x)]
@@ -185,15 +210,17 @@ def mc_histograms(spec: StudySpec, df: pd.DataFrame, analysis: MonteCarloAnalysi
                 for v in ((lim.value, -lim.value) if lim.absolute else (lim.value,)):
                     ax.axvline(v, color="C3", lw=1.5)
                 frac = float(lim.holds(df[c].to_numpy(float)).mean())
-                ax.set_title(f"{lim.text}: {100 * frac:.1f} % pass", fontsize=8)
+                ax.set_title(f"{lim.text}: {100 * frac:.1f} % pass")
         if c.endswith("_clearance_mm") and not any(lim.column == c for lim in spec.limits):
-            ax.set_title(f"gap >= 0 (no interference): {100 * float((x >= 0).mean()):.1f} %",
-                         fontsize=8)
-        ax.set_xlabel(c, fontsize=8)
-        ax.set_ylabel("samples")
+            ax.set_title(f"gap >= 0 (no interference): {100 * float((x >= 0).mean()):.1f} %")
+        ax.set_xlabel(ps.quantity_label(c))
+        ax.set_ylabel(ps.axis_label("samples", "-"))
+        ps.style_axes(ax)
+        ax.title.set_fontsize(ps.SMALL_PT)
     lo, hi = analysis.yield_interval
-    fig.suptitle(f"Monte Carlo, {analysis.samples} samples: yield "
-                 f"{100 * analysis.yield_fraction:.1f} % (95 % {100 * lo:.1f}..{100 * hi:.1f})")
+    ps.suptitle(fig, ps.title(f"Monte Carlo, {analysis.samples} samples: yield "
+                              f"{100 * analysis.yield_fraction:.1f} % (95 % "
+                              f"{100 * lo:.1f}..{100 * hi:.1f})", _name(spec)))
     return fig
 
 
@@ -210,10 +237,9 @@ def mc_sensitivity(spec: StudySpec, analysis: MonteCarloAnalysis) -> Any:
     Returns
     -------
     matplotlib.figure.Figure
-        The figure (correlations in [-1, 1]).
+        The figure (correlations in [-1, 1]), each cell's value in black or white by its
+        colour.
     """
-    from matplotlib.figure import Figure
-
     rho = analysis.spearman
     rows = [m for m in rho.index if np.isfinite(rho.loc[m].to_numpy(float)).any()
             and any(m.endswith(s) for s in (
@@ -221,18 +247,21 @@ def mc_sensitivity(spec: StudySpec, analysis: MonteCarloAnalysis) -> Any:
                 "peak_abs_accel_deg_s2", "entry_impact_speed_m_s", "eps2_max_rad_s2",
                 "far_flank_clearance_mm", "own_flank_clearance_mm",
                 "pressure_angle_deg", "peak_contact_force_N"))]
-    fig = Figure(figsize=(2.0 + 1.3 * len(rho.columns), 1.2 + 0.32 * max(len(rows), 1)),
-                 layout="constrained")
+    fig = ps.new_figure(3.5 + 1.5 * len(rho.columns), 1.8 + 0.34 * max(len(rows), 1))
     ax = fig.subplots()
     z = rho.loc[rows].to_numpy(float) if rows else np.zeros((1, len(rho.columns)))
     im = ax.imshow(z, cmap="coolwarm", vmin=-1, vmax=1, aspect="auto")
-    for (j, i), v in np.ndenumerate(z):
-        if np.isfinite(v):
-            ax.text(i, j, f"{v:+.2f}", ha="center", va="center", fontsize=7)
-    ax.set_xticks(range(len(rho.columns)), list(rho.columns), rotation=20, fontsize=8)
-    ax.set_yticks(range(len(rows)), rows, fontsize=7)
-    ax.set_title("Spearman rank correlation: metric vs tolerance", fontsize=9)
-    fig.colorbar(im, ax=ax)
+    ps.annotate_cells(ax, im, z, lambda v: f"{v:+.2f}", max_cells=10_000)
+    ax.set_xticks(range(len(rho.columns)), [ps.quantity_label(c) for c in rho.columns],
+                  rotation=20, ha="right")
+    ax.set_yticks(range(len(rows)), [ps.quantity_label(r) for r in rows])
+    ax.set_title("Spearman rank correlation: metric vs tolerance")
+    ps.style_axes(ax, grid=False)
+    ax.tick_params(labelsize=ps.SMALL_PT)
+    bar = fig.colorbar(im, ax=ax)
+    bar.set_label(ps.axis_label("rank correlation", "-"), fontsize=ps.TEXT_PT)
+    bar.ax.tick_params(labelsize=ps.TEXT_PT)
+    ps.suptitle(fig, ps.title("tolerance sensitivity", _name(spec)))
     return fig
 
 
@@ -255,16 +284,17 @@ def opt_convergence(spec: StudySpec, analysis: OptimizeAnalysis) -> Any:
     h = analysis.history
     feas = h["feasible"].to_numpy(bool)
     axes[0].plot(h["evaluations"], np.where(feas, h["best_value"], np.nan), "-o", ms=3)
-    axes[0].set_xlabel("evaluations")
-    axes[0].set_ylabel(f"best feasible {analysis.objective}", fontsize=8)
-    axes[0].grid(alpha=0.3)
+    axes[0].set_xlabel(ps.axis_label("evaluations", "-"))
+    axes[0].set_ylabel(f"best feasible {ps.quantity_label(analysis.objective)}")
+    ps.style_axes(axes[0])
     for ax, b in zip(axes[1:], spec.bounds, strict=False):
         ax.plot(h["evaluations"], h[b.key], "-o", ms=3, color="C1")
         ax.set_ylim(b.low, b.high)
-        ax.set_xlabel("evaluations")
-        ax.set_ylabel(f"best {b.key}", fontsize=8)
-        ax.grid(alpha=0.3)
-    fig.suptitle(f"differential evolution: {analysis.sense} {analysis.objective}", fontsize=9)
+        ax.set_xlabel(ps.axis_label("evaluations", "-"))
+        ax.set_ylabel(f"best {ps.quantity_label(b.key)}")
+        ps.style_axes(ax)
+    ps.suptitle(fig, ps.title(f"differential evolution: {analysis.sense} "
+                              f"{analysis.objective}", _name(spec)))
     return fig
 
 
@@ -284,23 +314,26 @@ def opt_motion(spec: StudySpec, analysis: OptimizeAnalysis,
     Returns
     -------
     matplotlib.figure.Figure
-        The figure (crank angle in deg, eps2 in deg/s^2).
+        The figure (crank angle in deg, eps2 in deg/s²): per slot one hue, the motion
+        program light and wide, the simulated motion with clearance dark and thin.
     """
-    fig, axes = _figure(1, ncols=1, size=(7.0, 3.6))
+    fig, axes = _figure(1, ncols=1, size=(8.0, 4.0))
     ax = axes[0]
-    for i, (kind, m) in enumerate(motions.items()):
-        ax.plot(m["crank_angle_deg"], m["eps2_deg_s2"], color=f"C{i}", lw=1.2,
-                label=f"{kind}, nominal")
+    for kind, colour in zip(motions, ps.series_colours(list(motions)), strict=True):
+        m = motions[kind]
+        ax.plot(m["crank_angle_deg"], m["eps2_deg_s2"], label=f"{kind}, motion program",
+                **ps.model_style(colour, "kinetostatic"))
         if "sim_eps2_deg_s2" in m:
-            ax.plot(m["sim_crank_angle_deg"], m["sim_eps2_deg_s2"], color=f"C{i}", lw=0.6,
-                    alpha=0.7, label=f"{kind}, with clearance")
+            ax.plot(m["sim_crank_angle_deg"], m["sim_eps2_deg_s2"],
+                    label=f"{kind}, with clearance", **ps.model_style(colour, "dynamic"))
     ch = ", ".join(f"{k} = {v:.4g}" if isinstance(v, float) else f"{k} = {v}"
                    for k, v in analysis.best_changes.items())
-    ax.set_title(f"best design: {ch}", fontsize=9)
-    ax.set_xlabel("crank angle [deg]")
-    ax.set_ylabel("wheel acceleration eps2 [deg/s^2]")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
+    ax.set_title(f"best design: {ch}")
+    ax.set_xlabel(ps.axis_label("crank angle alpha", "deg"))
+    ax.set_ylabel(ps.axis_label("wheel acceleration eps2", "deg/s^2"))
+    ps.style_axes(ax)
+    ps.legend(ax)
+    ps.suptitle(fig, ps.title("optimised design: wheel acceleration", _name(spec)))
     return fig
 
 
@@ -326,23 +359,23 @@ def write_figures(spec: StudySpec, df: pd.DataFrame, analysis: Any, out: Path) -
     from ..io import save_figure
 
     if spec.kind == "sweep":
-        files = [save_figure(sweep_lines(spec, df), out / "sweep_lines.png", dpi=90)]
+        files = [save_figure(sweep_lines(spec, df), out / "sweep_lines.png", dpi=ps.DPI)]
         if len(spec.grid) == 2:
             files.append(save_figure(sweep_heatmaps(spec, df), out / "sweep_heatmap.png",
-                                     dpi=90))
+                                     dpi=ps.DPI))
         return files
     if spec.kind == "montecarlo":
         return [save_figure(mc_histograms(spec, df, analysis), out / "mc_histograms.png",
-                            dpi=90),
+                            dpi=ps.DPI),
                 save_figure(mc_sensitivity(spec, analysis), out / "mc_sensitivity.png",
-                            dpi=90)]
+                            dpi=ps.DPI)]
     from . import evaluate as ev
 
     files = [save_figure(opt_convergence(spec, analysis), out / "opt_convergence.png",
-                         dpi=90)]
+                         dpi=ps.DPI)]
     if analysis.best_design:
         motions = {k: ev.motion(spec.base, analysis.best_changes, k,
                                 dynamics="dynamics" in spec.compute) for k in spec.kinds}
         files.append(save_figure(opt_motion(spec, analysis, motions),
-                                 out / "opt_best_motion.png", dpi=90))
+                                 out / "opt_best_motion.png", dpi=ps.DPI))
     return files
