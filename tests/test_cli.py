@@ -41,6 +41,21 @@ def test_design_writes_outputs(tmp_path: Path, capsys: pytest.CaptureFixture[str
     header = (out / "contour_combined.csv").read_text().splitlines()[0]
     assert "flank_pos_x_mm" in header and "entry_path_y_mm" in header
     assert (out / "motion.png").read_bytes()[:4] == b"\x89PNG"
+    # motion.csv: one angular unit family, the unit in each column's name; read back by pandas
+    import numpy as np
+    import pandas as pd
+
+    motion = pd.read_csv(out / "motion.csv")
+    assert not [c for c in motion.columns if "_rad" in c]
+    for kind in ("classic", "combined"):
+        assert {f"{kind}_wheel_{q}" for q in ("angle_deg", "speed_deg_s", "accel_deg_s2",
+                                              "jerk_deg_s3")} <= set(motion.columns)
+        # each is the time derivative of the one before, in the same family (a rad/s column
+        # would be 57.3 times smaller than the slope of deg over s)
+        for a, b in (("angle_deg", "speed_deg_s"), ("speed_deg_s", "accel_deg_s2")):
+            slope = np.gradient(motion[f"{kind}_wheel_{a}"], motion["time_s"])
+            col = motion[f"{kind}_wheel_{b}"]
+            assert np.max(np.abs(slope - col)) < 2e-2 * col.abs().max(), (kind, b)
 
 
 def test_failing_design_exits_1(tmp_path: Path) -> None:

@@ -17,7 +17,7 @@ from genevakit.dynamics.problem import EXIT_OVERRUN_DEG
 EXAMPLES = os.path.join(os.path.dirname(__file__), os.pardir, "examples")
 PAPER = os.path.join(EXAMPLES, "paper_packinghouse.toml")
 STANDARD = os.path.join(EXAMPLES, "paper_standard.toml")
-REQUIRED = ["time_s", "crank_angle_deg", "wheel_angle_deg", "wheel_speed_rad_s",
+REQUIRED = ["time_s", "crank_angle_deg", "wheel_angle_deg", "wheel_speed_deg_s",
             "wheel_accel_deg_s2", "flank", "penetration_mm", "normal_force_N",
             "friction_force_N", "slip_speed_m_s"]
 
@@ -117,3 +117,51 @@ def test_ctrl_c_is_clean(tmp_path, capsys, monkeypatch):
     assert main(["simulate", str(tmp_path / "d.toml"), "--out", str(tmp_path / "o")]) == 130
     assert "interrupted" in capsys.readouterr().err
     assert not any((tmp_path / "o").glob("*.csv"))  # nothing half-written
+
+
+def _angular_units(columns: list[str]) -> set[str]:
+    """The angular units of column names: the ending after the quantity (deg, deg_s, rad_s2...)."""
+    import re
+
+    return {m.group(1) for c in columns if (m := re.search(r"_((?:deg|rad)(?:_s\d?)?)$", c))}
+
+
+def test_dynamics_csv_in_degrees_throughout(tmp_path, capsys):
+    import pandas as pd
+
+    assert main(["simulate", STANDARD, "--out", str(tmp_path), "--no-plots"]) == 0
+    capsys.readouterr()
+    df = pd.read_csv(tmp_path / "paper_standard_combined_dynamics.csv")
+    assert _angular_units(list(df.columns)) == {"deg", "deg_s", "deg_s2", "deg_s3"}
+    # the speed is the angle's derivative in the same family: deg/s of deg over s (a column
+    # in rad/s would be 57.3 times smaller)
+    slope = np.gradient(df["wheel_angle_deg"], df["time_s"])
+    peak = df["wheel_speed_deg_s"].abs().max()
+    assert np.max(np.abs(slope - df["wheel_speed_deg_s"])) < 1e-2 * peak
+    # the metrics file describes exactly the CSV's columns
+    metrics = json.loads((tmp_path / "paper_standard_combined_metrics.json").read_text())
+    assert list(metrics["columns"]) == list(df.columns)
+
+
+def test_compare_one_unit_per_quantity(tmp_path, capsys):
+    optimal = os.path.join(EXAMPLES, "paper_optimal.toml")  # three columns: two tables
+    assert main(["compare", optimal, "--out", str(tmp_path), "--no-plots"]) == 0
+    out = capsys.readouterr().out
+    speeds = [line for line in out.splitlines() if line.startswith("entry impact speed")]
+    assert len(speeds) == 2 and all("mm/s" in line for line in speeds)
+    # the same number in both tables (the combined column), so the same unit
+    first = float(speeds[0].split()[4])
+    second = float(speeds[1].split()[5])
+    assert first == pytest.approx(second, rel=1e-3)
+    assert " m/s" not in out and "rad/s" not in out  # deg/s, mm/s throughout
+
+
+def test_simulate_states_the_inertia_once(tmp_path, capsys):
+    f = tmp_path / "load.toml"
+    f.write_text(Path(STANDARD).read_text() + "\n[dynamics]\nload_inertia_kg_m2 = 0.5\n")
+    assert main(["simulate", str(f), "--out", str(tmp_path), "--no-plots"]) == 0
+    out = capsys.readouterr().out
+    assert out.count("J = ") == 1 and out.count("0.5 kg m^2") == 1
+    assert main(["simulate", STANDARD, "--out", str(tmp_path / "b"), "--no-plots"]) == 0
+    out = capsys.readouterr().out
+    assert out.count("J = ") == 1 and "load" not in out  # no load: no second inertia

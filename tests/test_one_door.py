@@ -39,8 +39,8 @@ def _peak_ratio(motion_csv: Path) -> float:
     """Largest |combined eps2| over largest |classic eps2| sampled from motion.csv."""
     with open(motion_csv, newline="") as fh:
         rows = list(csv.DictReader(fh))
-    comb = max(abs(float(r["combined_wheel_accel_rad_s2"])) for r in rows)
-    classic = max(abs(float(r["classic_wheel_accel_rad_s2"])) for r in rows)
+    comb = max(abs(float(r["combined_wheel_accel_deg_s2"])) for r in rows)
+    classic = max(abs(float(r["classic_wheel_accel_deg_s2"])) for r in rows)
     return comb / classic
 
 

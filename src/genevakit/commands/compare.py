@@ -110,11 +110,12 @@ def format_table(results: dict[str, Any]) -> str:
              ("flank switch", c.flank_switch_deg, n.flank_switch_deg, "deg crank"),
              ("energy dissipated", c.energy_dissipated_J * 1e3, n.energy_dissipated_J * 1e3,
               "mJ"),
-             ("residual wheel speed", c.residual_speed_rad_s, n.residual_speed_rad_s, "rad/s"),
+             ("residual wheel speed", math.degrees(c.residual_speed_rad_s),
+              math.degrees(n.residual_speed_rad_s), "deg/s"),
              ("peak jerk", c.peak_jerk_deg_s3, n.peak_jerk_deg_s3, "deg/s^3")]
     lines.append("")
     for label, a, b, unit in extra:
-        lines.append(f"{label:35s} {a:12.4g} {b:12.4g}  {unit}")
+        lines.append(f"{label:44s} {a:12.4g} {b:12.4g}  {unit}")
     return "\n".join(lines)
 
 
@@ -212,17 +213,19 @@ def format_table3(results: dict[str, Any], third: str) -> str:
     import numpy as np
 
     cols = [results[k].metrics for k in ("classic", "combined", third)]
-    rows = [("eps_a (entry)", "eps_a_deg_s2"), ("eps_b (exit)", "eps_b_deg_s2"),
-            ("eps_c (reversal)", "eps_c_deg_s2"), ("eps_d (peak, smooth part)", "eps_d_deg_s2"),
-            ("exit jump [deg/s^2]", "exit_jump_deg_s2"),
-            ("nominal peak |eps2| [deg/s^2]", "nominal_peak_accel_deg_s2"),
-            ("peak contact force [N]", "peak_contact_force_N"),
-            ("entry impact speed [m/s]", "entry_impact_speed_m_s"),
-            ("peak jerk [deg/s^3]", "peak_jerk_deg_s3")]
+    # (label with the unit of the first table, metric, factor from the metric's unit to it)
+    rows = [("eps_a (entry)", "eps_a_deg_s2", 1.0), ("eps_b (exit)", "eps_b_deg_s2", 1.0),
+            ("eps_c (reversal)", "eps_c_deg_s2", 1.0),
+            ("eps_d (peak, smooth part)", "eps_d_deg_s2", 1.0),
+            ("exit jump [deg/s^2]", "exit_jump_deg_s2", 1.0),
+            ("nominal peak |eps2| [deg/s^2]", "nominal_peak_accel_deg_s2", 1.0),
+            ("peak contact force [N]", "peak_contact_force_N", 1.0),
+            ("entry impact speed [mm/s]", "entry_impact_speed_m_s", 1e3),
+            ("peak jerk [deg/s^3]", "peak_jerk_deg_s3", 1.0)]
     lines = [f"{'Table 2 [deg/s^2]':30s} {'classic':>11s} {'combined':>11s} {third:>11s} "
              f"{third[:3] + '/classic':>12s}"]
-    for label, key in rows:
-        v = [getattr(c, key) for c in cols]
+    for label, key, factor in rows:
+        v = [factor * getattr(c, key) for c in cols]
         ratio = abs(v[2]) / abs(v[0]) if v[0] and np.isfinite(v[0]) else float("nan")
         lines.append(f"{label:30s} {v[0]:11.4g} {v[1]:11.4g} {v[2]:11.4g} {ratio:12.3f}")
     return "\n".join(lines)

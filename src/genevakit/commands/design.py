@@ -81,6 +81,7 @@ def _write(g: Any, summary: Any, optimal: Any, out: Any, args: argparse.Namespac
 
     from ..geneva import KINDS
     from ..io import save_figure, write_csv, write_json
+    from .columns import in_degrees
 
     if args.samples > 20_000 and sys.stderr.isatty():  # a few seconds of writing: say so
         print(f"genevakit design: writing {args.samples}-point contours ...", file=sys.stderr,
@@ -98,7 +99,7 @@ def _write(g: Any, summary: Any, optimal: Any, out: Any, args: argparse.Namespac
         for key, val in st.to_dict().items():
             if key not in ("crank_angle_deg", "time_s"):
                 cols[f"{kind}_{key}"] = val
-    write_csv(out / "motion.csv", cols)
+    write_csv(out / "motion.csv", in_degrees(cols))  # deg, deg/s, deg/s², deg/s³
     if not args.no_plots:
         from ..plotting import contour_figure, motion_figure
 

@@ -129,12 +129,13 @@ def run_anti_backlash(g: Any, kind: str, law: str | None, margin: float, base: A
         The anti-backlash analysis (:class:`~genevakit.dynamics.anti_backlash.AntiBacklash`).
     """
     from ..io import write_csv, write_json
+    from .columns import in_degrees
 
     ab = g.anti_backlash(kind, margin, law)
     print(ab.summary())
     write_json(f"{base}_anti_backlash.json", ab.to_dict())
     braked = g.simulate(kind, law, warn=False, brake_torque_N_m=ab.recommended_torque_N_m)
-    write_csv(f"{base}_braked_dynamics.csv", braked.to_columns(), fmt="%.15g")
+    write_csv(f"{base}_braked_dynamics.csv", in_degrees(braked.to_columns()), fmt="%.15g")
     return ab
 
 
@@ -210,6 +211,7 @@ def run(args: argparse.Namespace) -> int:
     """
     from ..dynamics import plots
     from ..io import design_stamp, output_dir_arg, output_set, save_figure, write_csv, write_json
+    from .columns import described_in_degrees, in_degrees
 
     output_dir_arg(args.out)
     margin = anti_backlash_margin(args)
@@ -224,7 +226,9 @@ def run(args: argparse.Namespace) -> int:
           + (f" ({g.program('combined', law).law.source} law)" if args.design == "combined"
              else "")
           + f", e = {d.clearance_mm:g} mm, n1 = {d.crank_speed_rpm:g} rpm, contact model "
-            f"{params.contact_model}; load inertia {params.load_inertia_kg_m2:g} kg m^2")
+            f"{params.contact_model}"
+          + (f"; a load of {params.load_inertia_kg_m2:g} kg m^2 on the wheel's J below"
+             if params.load_inertia_kg_m2 else ""))  # the inertia once: the J line
     from ..dynamics.trust import missing_events
 
     for note in (*res.notes, *missing_events(res)):
@@ -233,8 +237,10 @@ def run(args: argparse.Namespace) -> int:
     stem = f"{Path(args.file).stem}_{args.design}"
     with output_set(args.out, f"simulate-{stem}", **design_stamp(args.file)) as out:
         base = out / stem
-        write_csv(f"{base}_dynamics.csv", res.to_columns(), fmt="%.15g")
-        write_json(f"{base}_metrics.json", res.to_dict())
+        write_csv(f"{base}_dynamics.csv", in_degrees(res.to_columns()), fmt="%.15g")
+        data = res.to_dict()
+        data["columns"] = described_in_degrees(data["columns"])  # those of the CSV beside it
+        write_json(f"{base}_metrics.json", data)
         if not args.no_plots:
             tag: dict[str, Any] = {"name": Path(args.file).stem, "law": law or g.law_name}
             save_figure(plots.plot_acceleration(res, **tag), f"{base}_accel.png", dpi=120)
