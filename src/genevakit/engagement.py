@@ -283,63 +283,77 @@ def engagement_study(geneva: Geneva, clearances_mm: Sequence[float] = CLEARANCES
                            math.degrees(play.ahead.entry_rad), e)
 
 
-def plot_study(study: EngagementStudy) -> Any:
+def plot_study(study: EngagementStudy, *, name: str | None = None,
+               law: str | None = None) -> Any:
     """eps_a and eps_c vs clearance (per slot, brake dashed), and eps_a vs release angle.
+
+    In the style of :mod:`genevakit.plot_style`: one hue per slot (classic, combined,
+    compensated), the run with the anti-backlash brake dashed with squares; the entry gaps of
+    the locking-play panel in greys with their own markers; one legend below.
 
     Parameters
     ----------
     study : EngagementStudy
         The study to plot (:func:`engagement_study`).
+    name : str or None, optional
+        The design's name for the title (e.g. its file's stem). Default None.
+    law : str or None, optional
+        The combined slot's law, for the title. Default None.
 
     Returns
     -------
     matplotlib.figure.Figure
-        Two rows (J = 1 kg m^2, the drawn J) of three axes: |eps_a| and |eps_c| [deg/s^2] vs
+        Two rows (J = 1 kg m², the drawn J) of three axes: |eps_a| and |eps_c| [deg/s²] vs
         clearance [mm], and |eps_a| vs the pin offset at the mouth [mm] (the release angle
         times rho_e).
     """
-    from matplotlib.figure import Figure
+    from . import plot_style as ps
 
-    fig = Figure(figsize=(13, 8.5))
+    fig = ps.new_figure(13.0, 9.0)
     axes = fig.subplots(2, 3)
     df = study.clearance
-    colours = {"classic": "tab:red", "combined": "tab:blue", "compensated": "tab:green"}
+    slots = ("classic", "combined", "compensated")
     for row, j in enumerate(INERTIAS):
         sel = df[df.inertia == j]
-        panels = (("eps_a_deg_s2", "eps_a_deg_s2", "entry spike |eps_a|"),
+        j_text = ps.unit_text(j)
+        panels = (("eps_a_deg_s2", "eps_a_deg_s2", "entry spike |eps_a|", "|eps_a|"),
                   ("eps_c_deg_s2", "decel_peak_deg_s2",
-                   "reversal |eps_c| (brake: peak decel.)"))
-        for col, (metric, braked_metric, title) in enumerate(panels):
+                   "reversal |eps_c| (brake: peak decel.)", "|eps_c|"))
+        for col, (metric, braked_metric, what, symbol) in enumerate(panels):
             ax = axes[row, col]
-            for slot, colour in colours.items():
-                for brake, style in ((False, "-"), (True, "--")):
+            for slot in slots:
+                colour = ps.law_colour(slot)
+                for brake, style, marker in ((False, "-", "o"), (True, "--", "s")):
                     s = sel[(sel.slot == slot) & (sel.brake == brake)].sort_values(
                         "clearance_mm")
                     ax.plot(s.clearance_mm, np.abs(s[braked_metric if brake else metric]),
-                            style, color=colour, marker="o", ms=3,
+                            style, color=colour, marker=marker, ms=3.5, lw=1.2,
                             label=f"{slot}{' + brake' if brake else ''}")
             ax.set_xscale("log")
-            ax.set_xlabel("clearance e [mm]")
-            ax.set_ylabel("[deg/s^2]")
-            ax.set_title(f"{title}, J = {j}")
-            ax.grid(True, alpha=0.3)
+            ax.set_xlabel(ps.axis_label("clearance e", "mm"))
+            ax.set_ylabel(ps.axis_label(symbol, "deg/s^2"))
+            ax.set_title(f"{what}, J = {j_text}")
+            ps.style_axes(ax)
         ax = axes[row, 2]
         pl = study.play[study.play.inertia == j]
-        for g0 in sorted(pl.entry_gap_mm.unique()):
+        for k, g0 in enumerate(sorted(pl.entry_gap_mm.unique())):
             s = pl[pl.entry_gap_mm == g0].sort_values("release_angle_deg")
-            ax.plot(s.pin_offset_at_mouth_mm, np.abs(s.eps_a_deg_s2), marker="o", ms=3,
-                    label=f"entry gap {g0:g} mm")
+            ax.plot(s.pin_offset_at_mouth_mm, np.abs(s.eps_a_deg_s2), lw=1.2,
+                    color=("0.1", "0.4", "0.65", "0.8")[k % 4],
+                    marker=("o", "^", "D", "v")[k % 4], ms=3.5,
+                    label=f"locking play, entry gap {g0:g} mm")
         mm_per_rad = (float(pl.pin_offset_at_mouth_mm.abs().max())
                       / max(math.radians(float(pl.release_angle_deg.abs().max())), 1e-300))
         for x in (-math.radians(study.play_behind_deg) * mm_per_rad,
                   math.radians(study.play_ahead_deg) * mm_per_rad):
-            ax.axvline(x, color="grey", lw=0.8, ls=":")
-        ax.set_xlabel("pin offset at the mouth, rho_e x release angle [mm]")
-        ax.set_ylabel("|eps_a| [deg/s^2]")
+            ax.axvline(x, color=ps.REFERENCE_COLOUR, lw=0.8, ls=":")
+        ax.set_xlabel(ps.axis_label("pin offset at the mouth, rho_e x release angle", "mm"))
+        ax.set_ylabel(ps.axis_label("|eps_a|", "deg/s^2"))
         ax.set_yscale("log")
-        ax.set_title(f"entry spike vs locking play (e = {study.design_clearance_mm:g} mm)")
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=7)
-    axes[0, 0].legend(fontsize=7)
-    fig.tight_layout()
+        ax.set_title(f"entry spike vs locking play (e = {study.design_clearance_mm:g} mm), "
+                     f"J = {j_text}")
+        ps.style_axes(ax)
+    ps.legend(fig, where="below", ncols=5)
+    ps.suptitle(fig, ps.title("impact-free engagement: spikes vs clearance, brake and "
+                              "locking play", name, law))
     return fig

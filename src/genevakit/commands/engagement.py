@@ -85,7 +85,8 @@ def run(args: argparse.Namespace) -> int:
         write_text(out / f"{stem}_engagement.md", text + "\n")
         write_json(out / f"{stem}_engagement.json", study.to_dict())
         if not args.no_plots:
-            save_figure(plot_study(study), out / f"{stem}_engagement.png", dpi=110)
+            save_figure(plot_study(study, name=stem, law=g.law_name),
+                        out / f"{stem}_engagement.png", dpi=120)
     for f in out.written:
         print(f"wrote {f}")
     return 0
