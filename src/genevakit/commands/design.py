@@ -112,4 +112,4 @@ def _write(g: Any, summary: Any, optimal: Any, out: Any, args: argparse.Namespac
         if optimal is not None:
             from .optimal_output import save_optimal_figures
 
-            save_optimal_figures(optimal, out)
+            save_optimal_figures(optimal, out, g.path.stem)
