@@ -25,7 +25,7 @@ chosen or switched) and dressed by these helpers, so that all of them read alike
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable, Sequence
+from collections.abc import Sequence
 from typing import Any
 
 #: Resolution the figures are saved at. [dots per inch]
@@ -71,13 +71,17 @@ _SUPERSCRIPTS = {"^2": "²", "^3": "³", "^-1": "⁻¹", "^n": "ⁿ"}
 
 # unit suffixes of genevakit's key and column names, longest first
 _SUFFIXES: tuple[tuple[str, str], ...] = (
-    ("_N_s_per_m", "N s/m"), ("_N_per_m_n", "N/m^n"), ("_kg_m2", "kg m^2"),
+    ("_N_s_per_m", "N s/m"), ("_N_per_m_n", "N/m^n"), ("_N_m_s", "N m s/rad"),
+    ("_kg_m2", "kg m^2"),
     ("_kg_m3", "kg/m^3"), ("_deg_s2", "deg/s^2"), ("_rad_s2", "rad/s^2"),
     ("_rad_s3", "rad/s^3"), ("_deg_s", "deg/s"), ("_rad_s", "rad/s"), ("_mm_s", "mm/s"),
     ("_m_s", "m/s"), ("_N_m", "N m"), ("_per_min", "1/min"), ("_MPa", "MPa"),
     ("_GPa", "GPa"), ("_HV", "HV"), ("_rpm", "rpm"), ("_deg", "deg"), ("_mm", "mm"),
     ("_um", "um"), ("_N", "N"), ("_J", "J"), ("_W", "W"), ("_m", "m"), ("_s", "s"),
 )
+
+# names whose unit is not a suffix
+_UNITS_BY_NAME = {"jerk_limit": "x classic"}
 
 # words of the design's own keys (the symbols of the paper, as the design-file reference)
 _WORDS = {
@@ -145,6 +149,8 @@ def split_unit(name: str) -> tuple[str, str]:
         The name without the suffix and the unit as genevakit writes it (``"mm"``,
         ``"deg/s^2"``); ``"-"`` when the name carries no unit (a pure number).
     """
+    if name in _UNITS_BY_NAME:
+        return name, _UNITS_BY_NAME[name]
     for suffix, unit in _SUFFIXES:
         if name.endswith(suffix) and len(name) > len(suffix):
             return name[: -len(suffix)], unit
@@ -531,21 +537,3 @@ def annotate_cells(ax: Any, image: Any, values: Any, fmt: Any, *,
                     color=text_colour(cell))
             n += 1
     return n
-
-
-def texts(fig: Any) -> Iterable[Any]:
-    """Every visible text artist of a figure (titles, labels, ticks, legends, annotations).
-
-    Parameters
-    ----------
-    fig : matplotlib.figure.Figure
-        The figure, drawn (tick labels exist once it is).
-
-    Returns
-    -------
-    iterable of matplotlib.text.Text
-        The visible, non-empty texts.
-    """
-    from matplotlib.text import Text
-
-    return [t for t in fig.findobj(Text) if t.get_visible() and t.get_text().strip()]
