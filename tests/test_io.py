@@ -34,6 +34,29 @@ def test_csv_and_json(tmp_path: Path) -> None:
         write_csv(tmp_path / "bad.csv", {"a": [1, 2], "b": [1]})
 
 
+def test_csv_read_back_by_pandas_and_csv(tmp_path: Path) -> None:
+    import csv
+
+    import pandas as pd
+
+    big = 2**53 + 1  # exact as an integer, not as a float
+    cols = {"t_s": np.array([0.1, float("nan"), float("inf"), -0.0]),
+            "n": np.array([big, -1, 0, 7], dtype=np.int64),
+            "note": ["plain", "a, with comma", 'a "quote"', "two\nlines"],
+            "ok": np.array([True, False, True, False])}
+    p = write_csv(tmp_path / "c.csv", cols, fmt="%.15g")
+    df = pd.read_csv(p)
+    assert list(df.columns) == ["t_s", "n", "note", "ok"]
+    assert df["t_s"].iloc[0] == 0.1 and np.isnan(df["t_s"].iloc[1])
+    assert df["t_s"].iloc[2] == np.inf
+    assert df["n"].tolist() == [big, -1, 0, 7]  # integers written exactly
+    assert df["note"].tolist() == cols["note"] and df["ok"].tolist() == [True, False] * 2
+    with open(p, newline="") as fh:
+        rows = list(csv.reader(fh))
+    assert rows[2] == ["nan", "-1", "a, with comma", "False"] and len(rows) == 5
+    assert b"\r\n" not in p.read_bytes()  # \n line ends, as before
+
+
 def test_output_dir_is_a_file(tmp_path: Path) -> None:
     f = tmp_path / "file"
     f.write_text("x")

@@ -196,6 +196,10 @@ def write_csv(path: str | os.PathLike[str], columns: Mapping[str, Sequence[Any] 
               *, fmt: str = "%.10g") -> Path:
     """Write equal-length columns as CSV with a header of column names (units in the names).
 
+    Through pandas (:meth:`pandas.DataFrame.to_csv`) into the atomic temporary file: ``\\n``
+    line ends, no index, NaN as ``nan`` and infinities as ``inf``/``-inf`` (as ``%`` formats
+    them), a text field quoted only when it holds a comma, a quote or a line break.
+
     Parameters
     ----------
     path : str or os.PathLike
@@ -203,8 +207,8 @@ def write_csv(path: str | os.PathLike[str], columns: Mapping[str, Sequence[Any] 
     columns : Mapping[str, sequence or numpy.ndarray]
         Column name to values, all of the same length; the order is kept.
     fmt : str, optional
-        ``%``-format of numeric values (default ``"%.10g"``); other values are written
-        with :func:`str`.
+        ``%``-format of floating-point values (default ``"%.10g"``); integers are written
+        exactly, other values with :func:`str`.
 
     Returns
     -------
@@ -216,6 +220,8 @@ def write_csv(path: str | os.PathLike[str], columns: Mapping[str, Sequence[Any] 
     OutputError
         If there are no columns or their lengths differ, or the file cannot be written.
     """
+    import pandas as pd
+
     names = list(columns)
     if not names:
         raise OutputError(f"no columns to write to {str(path)!r}")
@@ -224,13 +230,15 @@ def write_csv(path: str | os.PathLike[str], columns: Mapping[str, Sequence[Any] 
     for n, c in zip(names, cols, strict=True):
         if len(c) != n_rows:
             raise OutputError(f"column {n!r} has {len(c)} rows, expected {n_rows}")
+    # floats formatted here, one %-format per value of a Python float: pandas' own
+    # float_format path costs about 3 times as much per value on a 100 000-row contour
+    # (benchmarks/bench_csv.py); the text is then pandas' to write (quoting, line ends)
+    frame = pd.DataFrame({n: np.array([fmt % v for v in c.tolist()], dtype=object)
+                          if c.dtype.kind == "f" else c for n, c in zip(names, cols, strict=True)},
+                         columns=names, copy=False)
 
     def fill(fh: IO[str]) -> None:
-        fh.write(",".join(names) + "\n")
-        numeric = [c.dtype.kind in "fiu" for c in cols]
-        for i in range(n_rows):
-            fh.write(",".join((fmt % c[i]) if num else str(c[i])
-                              for c, num in zip(cols, numeric, strict=True)) + "\n")
+        frame.to_csv(fh, index=False, na_rep="nan", lineterminator="\n")
 
     return atomic_write(path, fill, newline="")
 
