@@ -86,8 +86,8 @@ assert abs(ours["combined"]["eps_c"] / ours["classic"]["eps_c"] - 1.0) < 0.05
 # ratios compare.
 #
 # The wheel's acceleration and the contact force over the index motion, the paper's Fig. 3/4
-# (the library's figure, :func:`genevakit.dynamics.plots.plot_comparison`; dashed: the motion
-# programs without clearance):
+# (the library's figure, :func:`genevakit.dynamics.plots.plot_comparison`, against the crank
+# angle; light and wide: the motion programs without clearance):
 
 fig = plt.figure(plot_comparison(runs))
 
