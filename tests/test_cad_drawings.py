@@ -9,9 +9,11 @@ from typing import Any
 
 import ezdxf
 import pytest
+import svgelements
 from ezdxf import bbox
 
 from genevakit.cad import dxf_export, sheet, svg_export
+from genevakit.cad.geometry import Arc
 from genevakit.cad.model import CadModel
 from test_cad_wheel import paper_model
 
@@ -36,7 +38,7 @@ def sheets(model: CadModel, tmp_path_factory: pytest.TempPathFactory) -> Path:
         write(model, out / f"{name}.dxf", design="paper", material="C45, [materials]",
               date=DATE)
         write(model, out / f"{name}_cam.dxf", sheet=False)
-    svg_export.write_svgs(model, out, design="paper", material="C45, [materials]")
+    svg_export.write_svgs(model, out, design="paper", material="C45, [materials]", date=DATE)
     return out
 
 
@@ -137,55 +139,175 @@ def test_cam_layers_unchanged(model: CadModel, sheets: Path, name: str) -> None:
         assert len(a) == len(b) and all(p.equals_exact(q, 0.0) for p, q in zip(a, b, strict=True))
 
 
-def _svg_box(el: ET.Element) -> tuple[float, float, float, float]:
-    """A <rect>'s box in the model frame (y up)."""
-    x, y = float(el.get("x", "0")), float(el.get("y", "0"))
-    w, h = float(el.get("width", "0")), float(el.get("height", "0"))
-    return (x, -(y + h), x + w, -y)
+class SvgSheet:
+    """An SVG sheet read back, its viewBox mapped to the DXF's mm through the SVG's own size.
+
+    The page is the DXF's drawing limits: its upper left corner is the viewBox origin, and the
+    width and height attributes (mm) over the viewBox's give the scale.
+    """
+
+    def __init__(self, path: Path, limits: tuple[float, float, float, float]) -> None:
+        self.root = ET.parse(path).getroot()
+        self.width_mm = float(self.root.get("width", "").removesuffix("mm"))
+        self.height_mm = float(self.root.get("height", "").removesuffix("mm"))
+        self.view_box = [float(v) for v in self.root.get("viewBox", "").split()]
+        self.x0, self.y1 = limits[0], limits[3]
+        self.sx = self.width_mm / self.view_box[2]
+        self.sy = self.height_mm / self.view_box[3]
+
+    def layers(self) -> dict[str, ET.Element]:
+        return {g.get("class", "").removeprefix("layer "): g
+                for g in self.root.findall("s:g", NS) if g.get("class", "").startswith("layer ")}
+
+    def box(self, paths: list[ET.Element]) -> tuple[float, float, float, float]:
+        """The paths' bounding box in the DXF frame (mm, y up), curves exact (svgelements)."""
+        boxes = [svgelements.Path(p.get("d", "")).bbox() for p in paths]
+        u0, v0 = min(b[0] for b in boxes), min(b[1] for b in boxes)
+        u1, v1 = max(b[2] for b in boxes), max(b[3] for b in boxes)
+        vx, vy = self.view_box[:2]
+        return (self.x0 + (u0 - vx) * self.sx, self.y1 - (v1 - vy) * self.sy,
+                self.x0 + (u1 - vx) * self.sx, self.y1 - (v0 - vy) * self.sy)
+
+    def tolerance(self, radius_mm: float = 0.0) -> float:
+        """Rendering tolerance [mm] of a drawing whose largest arc has ``radius_mm``: ezdxf
+        draws arcs as cubic Bezier curves of at most 90 degrees (radial error at most 2.73e-4
+        of the radius, the quarter-circle bound) and rounds to integer viewBox units."""
+        return 2.8e-4 * radius_mm + 2.0 * max(self.sx, self.sy)
 
 
-@pytest.mark.parametrize("name", ["wheel", "driver", "assembly"])
-def test_svg_sheets(model: CadModel, sheets: Path, name: str) -> None:
-    root = ET.parse(sheets / f"{name}.svg").getroot()
-    block = root.find(".//s:g[@class='title-block']", NS)
-    assert block is not None
-    texts = [t.text for t in block.iter(f"{{{NS['s']}}}text")]
-    today = datetime.datetime.now(datetime.UTC).date().isoformat()
-    for text in ("paper", name, "C45, [materials]", "20 mm", "1:1", "mm",
+def _paths(el: ET.Element, filled: bool | None = None) -> list[ET.Element]:
+    out = list(el.iter(f"{{{NS['s']}}}path"))
+    if filled is not None:
+        out = [p for p in out if (p.get("fill", "none") != "none") == filled]
+    return out
+
+
+def _limits(doc: Any) -> tuple[float, float, float, float]:
+    """The modelspace's drawing limits (x0, y0, x1, y1) read back. [mm]"""
+    lim = doc.modelspace().dxf_layout.dxf
+    return (lim.limmin[0], lim.limmin[1], lim.limmax[0], lim.limmax[1])
+
+
+def _svg(sheets: Path, name: str) -> tuple[Any, SvgSheet]:
+    doc = ezdxf.readfile(str(sheets / f"{name}.dxf"))
+    return doc, SvgSheet(sheets / f"{name}.svg", _limits(doc))
+
+
+def _cam_parts(model: CadModel, name: str) -> dict[str, list[Any]]:
+    """The model's parts on each CAM layer of a sheet, placed as the sheet draws them."""
+    dr = model.driver
+    if name == "wheel":
+        return {"WHEEL": [model.wheel.part]}
+    if name == "driver":
+        at = dxf_export.driver_layout(model)
+        return {"DRIVER": [dr.disc.transformed(0.0, at["locking_disc"])],
+                "CRANK": [dr.crank.transformed(0.0, at["crank"])],
+                "PIN": [dr.pin.transformed(0.0, at["pin"])]}
+    placed = model.placed(-model.design.alpha0)
+    return {"WHEEL": [placed["wheel"]], "DRIVER": [placed["locking_disc"]],
+            "CRANK": [placed["crank"]], "PIN": [placed["pin"]]}
+
+
+@pytest.mark.parametrize("name", list(WRITERS))
+def test_svg_is_the_dxf_sheet_at_full_size(model: CadModel, sheets: Path, name: str) -> None:
+    doc, svg = _svg(sheets, name)
+    x0, y0, x1, y1 = _limits(doc)
+    # the page is the DXF's sheet (its limits) in mm; the viewBox has the page's proportions
+    assert svg.root.get("width", "").endswith("mm") and svg.root.get("height", "").endswith("mm")
+    assert svg.width_mm == pytest.approx(x1 - x0, abs=1e-3)
+    assert svg.height_mm == pytest.approx(y1 - y0, abs=1e-3)
+    assert svg.view_box[:2] == [0.0, 0.0]
+    assert svg.sx == pytest.approx(svg.sy, rel=2e-6)  # integer viewBox: 1 unit in 1e6
+    frame, title, _ = _title(doc)
+    assert x0 < frame[0] and frame[2] < x1 and y0 < frame[1] and frame[3] < y1
+    layers = svg.layers()
+    assert set(layers) == {e.dxf.layer for e in doc.modelspace()}
+    # the frame, read back from the DXF, is where the SVG draws it (everything on TITLE lies
+    # inside the frame)
+    assert svg.box(_paths(layers["TITLE"])) == pytest.approx(frame, abs=svg.tolerance())
+    # each CAM layer's outline spans the model's parts: 1:1, in place (the parts' polygons
+    # sampled to 1e-4 mm)
+    for layer, parts in _cam_parts(model, name).items():
+        bounds = [p.polygon(1e-4).bounds for p in parts]
+        want = (min(b[0] for b in bounds), min(b[1] for b in bounds),
+                max(b[2] for b in bounds), max(b[3] for b in bounds))
+        radius = max(it.radius for p in parts for prof in p.profiles() for it in prof.items
+                     if isinstance(it, Arc))
+        tol = svg.tolerance(radius) + 1e-4
+        assert svg.box(_paths(layers[layer])) == pytest.approx(want, abs=tol), layer
+        assert not sheet.boxes_overlap(title, want)
+
+
+@pytest.mark.parametrize("name", list(WRITERS))
+def test_svg_dimension_texts(sheets: Path, name: str) -> None:
+    doc, svg = _svg(sheets, name)
+    dims = svg.layers()["DIMENSIONS"].findall("s:g[@class='dimension']", NS)
+    entities = list(doc.modelspace().query("DIMENSION"))
+    assert len(dims) == len(entities) >= 1
+    # the text each DIMENSION shows in the DXF (its measurement to dimdec = 2 decimals) is the
+    # text of one dimension group of the SVG
+    shown = sorted(float((d.findtext("s:title", "", NS)).lstrip("R\u00d8")) for d in dims)
+    measured = sorted(float(e.get_measurement()) for e in entities)
+    assert shown == pytest.approx(measured, abs=0.005 + 1e-9)
+    # and its glyphs are drawn where the DXF's dimension text is (the MTEXT of the
+    # dimension's block, read back by ezdxf)
+    texts = [t for e in entities for t in e.get_geometry_block().query("MTEXT")]
+    boxes = [svg.box(_paths(d, filled=True)) for d in dims]
+    for t in texts:
+        x, y = t.dxf.insert.x, t.dxf.insert.y
+        h = t.dxf.char_height
+        assert any(b[0] - h <= x <= b[2] + h and b[1] - h <= y <= b[3] + h for b in boxes), \
+            t.plain_text()
+
+
+@pytest.mark.parametrize("name", list(WRITERS))
+def test_svg_title_block(model: CadModel, sheets: Path, name: str) -> None:
+    doc, svg = _svg(sheets, name)
+    _, title, texts = _title(doc)
+    groups = svg.layers()["TITLE"].findall("s:g[@class='text']", NS)
+    assert sorted(g.findtext("s:title", "", NS) for g in groups) == sorted(texts)
+    for text in ("paper", name, "C45, [materials]", "20 mm", "1:1", "mm", DATE,
                  sheet.package_version()):
         assert text in texts
-    assert today in texts or (datetime.date.fromisoformat(today)
-                              - datetime.timedelta(days=1)).isoformat() in texts
-    title = _svg_box(root.find(".//s:rect[@class='title-block-box']", NS))  # type: ignore[arg-type]
-    # the parts as drawn (paths), and the dimensions: none reaches the title block
-    parts = {"wheel": [model.wheel.part],
-             "driver": [model.driver.crank, model.driver.disc, model.driver.pin],
-             "assembly": list(model.placed(-model.design.alpha0).values())}[name]
-    for part in parts:
-        assert not sheet.boxes_overlap(title, part.polygon(0.05).bounds)
-    dims = root.find(".//s:g[@class='dimensions']", NS)
-    assert dims is not None
-    labels = [t.text for t in dims.iter(f"{{{NS['s']}}}text")]
-    values = {"wheel": sheet.wheel_dimensions, "driver": sheet.driver_dimensions,
-              "assembly": sheet.assembly_dimensions}[name](model)
-    assert labels == [d.label for d in values]
-    assert root.find(f".//s:marker[@id='arrow-{name}']", NS) is not None
-    for line in dims.iter(f"{{{NS['s']}}}line"):
-        x1, y1 = float(line.get("x1", "0")), -float(line.get("y1", "0"))
-        x2, y2 = float(line.get("x2", "0")), -float(line.get("y2", "0"))
-        seg = (min(x1, x2), min(y1, y2), max(x1, x2), max(y1, y2))
-        assert not sheet.boxes_overlap(title, seg)
-    # the parts stay the only paths; the sheet lies inside the viewBox
-    assert {p.get("id") for p in root.findall(".//s:path", NS)} == {p.name for p in parts}
-    vb = [float(v) for v in root.get("viewBox", "").split()]
-    assert vb[0] <= title[0] and title[2] <= vb[0] + vb[2] and -vb[1] >= title[3]
-    assert -(vb[1] + vb[3]) <= title[1]
+    tol = svg.tolerance()
+    for g in groups:  # drawn (glyph outlines), inside the title block
+        box = svg.box(_paths(g, filled=True))
+        assert title[0] - tol <= box[0] < box[2] <= title[2] + tol
+        assert title[1] - tol <= box[1] < box[3] <= title[3] + tol
 
 
-def test_svg_wheel_labels(model: CadModel) -> None:
-    labels = [d.label for d in sheet.wheel_dimensions(model)]
-    assert labels[0] == f"R{model.wheel.outer_radius_mm:.2f}"
-    assert "24.10" in labels and f"R{model.wheel.lock_radius_mm:.2f}" in labels
+def _luminance(color: str) -> float:
+    """WCAG 2 relative luminance of #rrggbb."""
+    def lin(c: float) -> float:
+        return c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4
+
+    r, g, b = (lin(int(color[i:i + 2], 16) / 255.0) for i in (1, 3, 5))
+    return 0.2126 * r + 0.7152 * g + 0.0722 * b
+
+
+@pytest.mark.parametrize("name", list(WRITERS))
+def test_svg_readable_on_white(sheets: Path, name: str) -> None:
+    _, svg = _svg(sheets, name)
+    bg = svg.root.find("s:rect", NS)
+    assert bg is not None and bg.get("fill") == "#ffffff"
+    for layer, group in svg.layers().items():
+        for p in _paths(group):
+            color = p.get("stroke") if p.get("fill", "none") == "none" else p.get("fill")
+            assert color is not None and color.startswith("#")
+            # WCAG contrast against white at least 3:1 (graphics and large text)
+            assert 1.05 / (_luminance(color) + 0.05) >= 3.0, (layer, color)
+            if p.get("stroke"):  # no hairlines: at least 0.25 mm, as printed
+                assert float(p.get("stroke-width", "0")) * svg.sx >= 0.25 - 1e-3, layer
+
+
+def test_svgs_inline_in_one_page(model: CadModel) -> None:
+    # the report and the live designer put the three sheets in one HTML page: no ids, no
+    # style sheets (class rules would apply to every sheet on the page)
+    for name, text in svg_export.model_svgs(model).items():
+        root = ET.fromstring(text)
+        assert root.find(".//s:style", NS) is None, name
+        assert not [el for el in root.iter() if el.get("id")], name
+        assert all(p.get("stroke") or p.get("fill") for p in _paths(root)), name
 
 
 def test_defaults(model: CadModel, tmp_path: Path) -> None:

@@ -10,6 +10,7 @@ import ezdxf
 import numpy as np
 import pytest
 import shapely
+from ezdxf import bbox
 from PIL import Image
 
 from genevakit.cad import dxf_export, svg_export
@@ -113,20 +114,25 @@ def test_svg_to_scale(tmp_path: Path) -> None:
     m = paper_model("combined")
     paths = svg_export.write_svgs(m, tmp_path)
     assert [p.name for p in paths] == ["wheel.svg", "driver.svg", "assembly.svg"]
-    root = ET.parse(tmp_path / "wheel.svg").getroot()
+    assert all(ET.parse(p).getroot().get("width", "").endswith("mm") for p in paths)
+    # without a sheet: the bare DXF drawing (read back by ezdxf) and a 5 mm margin, 1:1 in mm
+    # (ezdxf sizes the page to 0.1 mm)
     ns = {"s": "http://www.w3.org/2000/svg"}
-    width = float(root.get("width", "").removesuffix("mm"))
-    vb = [float(v) for v in root.get("viewBox", "").split()]
-    assert root.get("width", "").endswith("mm") and width == pytest.approx(vb[2])
-    # to scale: the wheel's extent + 2 x 5 mm margin, in mm
-    x0, _, x1, _ = m.wheel.part.polygon().bounds
-    assert width == pytest.approx(x1 - x0 + 10.0, abs=1e-3)
-    [path] = root.findall(".//s:path", ns)
-    data = path.get("d", "")
-    assert data.startswith("M ") and data.count("Z") == 2  # outline and bore
-    assert data.count("A ") == 4 * m.design.slots + 2  # arcs as arcs; the bore as two halves
-    drv = ET.parse(tmp_path / "driver.svg").getroot()
-    assert {p.get("id") for p in drv.findall(".//s:path", ns)} == {"crank", "locking_disc", "pin"}
+    for name, write in (("wheel", dxf_export.write_wheel_dxf),
+                        ("driver", dxf_export.write_driver_dxf)):
+        ext = bbox.extents(ezdxf.readfile(str(write(m, tmp_path / f"{name}.dxf",
+                                                           sheet=False))).modelspace())
+        root = ET.fromstring(svg_export.model_svgs(m, sheet=False)[name])
+        width = float(root.get("width", "").removesuffix("mm"))
+        height = float(root.get("height", "").removesuffix("mm"))
+        assert width == pytest.approx(ext.size.x + 10.0, abs=0.2)
+        assert height == pytest.approx(ext.size.y + 10.0, abs=0.2)
+        vb = [float(v) for v in root.get("viewBox", "").split()]
+        assert vb[2] / vb[3] == pytest.approx(width / height, rel=1e-5)
+        layers = {g.get("class") for g in root.findall("s:g", ns)}
+        cam = {"wheel": {"WHEEL"}, "driver": {"DRIVER", "CRANK", "PIN"}}[name]
+        assert layers == {f"layer {n}" for n in (*cam, "CENTER", "CONSTRUCTION")}
+        assert root.find(".//s:g[@class='dimension']", ns) is None
 
 
 def test_gif_animation(tmp_path: Path) -> None:

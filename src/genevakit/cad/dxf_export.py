@@ -10,13 +10,18 @@ hub behind the disc, the pin in its hole): a drawing to check the fit, not a CAM
 Lines are LINE entities, arcs true ARC (or CIRCLE) entities, and the sampled curves (the curved
 flank sections, the relief) LWPOLYLINE entities whose chords deviate less than the chord
 tolerance (1 micrometre by default) from the exact curve. $INSUNITS = 4 (mm),
-$MEASUREMENT = 1 (metric). Files are written atomically.
+$MEASUREMENT = 1 (metric). The layers' lineweights follow ISO 128: 0.5 mm for the outlines,
+0.25 mm for centre, construction and dimension lines, 0.35 mm for the title block. Files are
+written atomically.
 
 Each file is a sheet (:mod:`genevakit.cad.sheet`, unless ``sheet=False``): DIMENSION entities
 (ezdxf's linear, aligned, radius and diameter dimensions, measured from defpoints taken from
 the model) on the layer DIMENSIONS, and a frame and a title block (design, part, material,
-thickness, scale 1:1, units mm, date, genevakit version) below the drawing on the layer TITLE.
-Neither touches the CAM layers: switch DIMENSIONS and TITLE off for cutting.
+thickness, scale 1:1, units mm, date, genevakit version) below the drawing on the layer TITLE;
+the modelspace's drawing limits are the sheet. Neither touches the CAM layers: switch
+DIMENSIONS and TITLE off for cutting. The documents themselves (:func:`wheel_document`,
+:func:`driver_document`, :func:`assembly_document`) are what :mod:`~genevakit.cad.svg_export`
+renders.
 
 :func:`read_outlines` reads the closed outlines of a layer back (used by the tests and handy
 for checking a drawing after it went through another CAD program).
@@ -48,15 +53,17 @@ from .sheet import (
     wheel_dimensions,
 )
 
+# lineweights in 1/100 mm (ISO 128: outlines thick, centre, construction and dimension lines
+# thin)
 LAYERS: dict[str, dict[str, Any]] = {
-    "WHEEL": {"color": 5},
-    "DRIVER": {"color": 3},
-    "CRANK": {"color": 4},
-    "PIN": {"color": 1},
-    "CENTER": {"color": 8, "linetype": "CENTER"},
-    "CONSTRUCTION": {"color": 9, "linetype": "DASHED"},
-    "DIMENSIONS": {"color": 6},
-    "TITLE": {"color": 7},
+    "WHEEL": {"color": 5, "lineweight": 50},
+    "DRIVER": {"color": 3, "lineweight": 50},
+    "CRANK": {"color": 4, "lineweight": 50},
+    "PIN": {"color": 1, "lineweight": 50},
+    "CENTER": {"color": 8, "linetype": "CENTER", "lineweight": 25},
+    "CONSTRUCTION": {"color": 9, "linetype": "DASHED", "lineweight": 25},
+    "DIMENSIONS": {"color": 6, "lineweight": 25},
+    "TITLE": {"color": 7, "lineweight": 35},
 }
 
 
@@ -181,7 +188,8 @@ def add_sheet(msp: Any, info: SheetInfo, dims: Sequence[Dimension] = (),
     """Dimension the drawing in ``msp`` and put a frame and a title block around it.
 
     The dimensions go on the layer DIMENSIONS; the frame and the title block (below the
-    drawing's extents, dimensions included, at the lower right) on the layer TITLE.
+    drawing's extents, dimensions included, at the lower right) on the layer TITLE. The
+    modelspace's drawing limits (LIMMIN, LIMMAX) become the sheet (the frame and a margin).
 
     Parameters
     ----------
@@ -202,14 +210,20 @@ def add_sheet(msp: Any, info: SheetInfo, dims: Sequence[Dimension] = (),
     from ezdxf import bbox
     from ezdxf.enums import TextEntityAlignment
 
-    ext = bbox.extents(msp)
+    cache = bbox.Cache()  # the second extents reuses the first's boxes (flattened outlines)
+    ext = bbox.extents(msp, cache=cache)
     drawing = (ext.extmin.x, ext.extmin.y, ext.extmax.x, ext.extmax.y)
     h = layout(drawing, info, margin_mm).text_height_mm
     if dims:
         add_dimensions(msp, dims, h)
-        ext = bbox.extents(msp)
+        ext = bbox.extents(msp, cache=cache)
         drawing = (ext.extmin.x, ext.extmin.y, ext.extmax.x, ext.extmax.y)
     lay = layout(drawing, info, margin_mm, h)
+    # the drawing limits: the sheet, as printed, grown to whole tenths of a mm (the size of
+    # the SVG's page, which ezdxf's drawing add-on rounds to 0.1 mm)
+    sx0, sy0, sx1, sy1 = lay.sheet
+    msp.reset_limits((math.floor(10.0 * sx0) / 10.0, math.floor(10.0 * sy0) / 10.0),
+                     (math.ceil(10.0 * sx1) / 10.0, math.ceil(10.0 * sy1) / 10.0))
     attribs = {"layer": "TITLE"}
     fx0, fy0, fx1, fy1 = lay.frame
     msp.add_lwpolyline([(fx0, fy0), (fx1, fy0), (fx1, fy1), (fx0, fy1)], close=True,
@@ -278,6 +292,37 @@ def _driver_entities(msp: Any, model: CadModel, angle: float = 0.0,
     msp.add_circle(offset, dr.locking_disc_radius_mm, dxfattribs={"layer": "CONSTRUCTION"})
 
 
+def wheel_document(model: CadModel, *, design: str | None = None,
+                   material: str | None = None, date: str | None = None,
+                   sheet: bool = True) -> Any:
+    """The wheel's drawing as an ezdxf document (what :func:`write_wheel_dxf` writes).
+
+    Parameters
+    ----------
+    model : CadModel
+        The model.
+    design : str or None, optional
+        Design name for the title block (default None: ``"unnamed"``).
+    material : str or None, optional
+        Material line for the title block (default None: the sizing's default material).
+    date : str or None, optional
+        Date for the title block (default None: today, UTC).
+    sheet : bool, optional
+        Add the dimensions, frame and title block (default True).
+
+    Returns
+    -------
+    ezdxf.document.Drawing
+        The document (drawing units mm).
+    """
+    doc = _new_doc()
+    _wheel_entities(doc.modelspace(), model)
+    if sheet:
+        add_sheet(doc.modelspace(), sheet_info(model, "wheel", design, material, date),
+                  wheel_dimensions(model))
+    return doc
+
+
 def write_wheel_dxf(model: CadModel, path: str | os.PathLike[str], *,
                     design: str | None = None, material: str | None = None,
                     date: str | None = None, sheet: bool = True) -> Path:
@@ -309,12 +354,8 @@ def write_wheel_dxf(model: CadModel, path: str | os.PathLike[str], *,
     OutputError
         If the drawing fails ezdxf's audit or cannot be written.
     """
-    doc = _new_doc()
-    _wheel_entities(doc.modelspace(), model)
-    if sheet:
-        add_sheet(doc.modelspace(), sheet_info(model, "wheel", design, material, date),
-                  wheel_dimensions(model))
-    return _save(doc, path)
+    return _save(wheel_document(model, design=design, material=material, date=date,
+                                sheet=sheet), path)
 
 
 def driver_layout(model: CadModel) -> dict[str, tuple[float, float]]:
@@ -341,6 +382,52 @@ def driver_layout(model: CadModel) -> dict[str, tuple[float, float]]:
     x_crank = rl + gap + hub
     return {"locking_disc": (0.0, 0.0), "crank": (x_crank, 0.0),
             "pin": (x_crank + b + boss + gap + r - b, 0.0)}
+
+
+def driver_document(model: CadModel, *, design: str | None = None,
+                    material: str | None = None, date: str | None = None,
+                    sheet: bool = True) -> Any:
+    """The driver's drawing as an ezdxf document (what :func:`write_driver_dxf` writes).
+
+    Parameters
+    ----------
+    model : CadModel
+        The model.
+    design : str or None, optional
+        Design name for the title block (default None: ``"unnamed"``).
+    material : str or None, optional
+        Material line for the title block (default None: the sizing's default material).
+    date : str or None, optional
+        Date for the title block (default None: today, UTC).
+    sheet : bool, optional
+        Add the dimensions, frame and title block (default True).
+
+    Returns
+    -------
+    ezdxf.document.Drawing
+        The document (drawing units mm).
+    """
+    doc = _new_doc()
+    msp = doc.modelspace()
+    dr = model.driver
+    at = driver_layout(model)
+    add_part(msp, dr.disc.transformed(0.0, at["locking_disc"]), "DRIVER")
+    add_part(msp, dr.crank.transformed(0.0, at["crank"]), "CRANK")
+    add_part(msp, dr.pin.transformed(0.0, at["pin"]), "PIN")
+    rl, b, r = dr.locking_disc_radius_mm, dr.crank_radius_mm, model.design.pin_radius_mm
+    _cross(msp, at["locking_disc"], 1.1 * rl)
+    msp.add_circle(at["locking_disc"], rl, dxfattribs={"layer": "CONSTRUCTION"})
+    xc, yc = at["crank"]
+    _cross(msp, (xc, yc), 0.5 * rl)
+    _cross(msp, (xc + b, yc), 1.5 * r)
+    msp.add_line((xc, yc), (xc + b, yc), dxfattribs={"layer": "CENTER"})
+    msp.add_circle((xc, yc), b, dxfattribs={"layer": "CONSTRUCTION"})
+    xp, yp = at["pin"]
+    _cross(msp, (xp + b, yp), 1.5 * r)
+    if sheet:
+        add_sheet(msp, sheet_info(model, "driver", design, material, date),
+                  driver_dimensions(model, at))
+    return doc
 
 
 def write_driver_dxf(model: CadModel, path: str | os.PathLike[str], *,
@@ -377,27 +464,48 @@ def write_driver_dxf(model: CadModel, path: str | os.PathLike[str], *,
     OutputError
         If the drawing fails ezdxf's audit or cannot be written.
     """
+    return _save(driver_document(model, design=design, material=material, date=date,
+                                 sheet=sheet), path)
+
+
+def assembly_document(model: CadModel, alpha: float | None = None, *,
+                      design: str | None = None, material: str | None = None,
+                      date: str | None = None, sheet: bool = True) -> Any:
+    """The assembly's drawing as an ezdxf document (what :func:`write_assembly_dxf` writes).
+
+    Parameters
+    ----------
+    model : CadModel
+        The model.
+    alpha : float or None, optional
+        Crank angle (default None: -alpha0). [rad]
+    design : str or None, optional
+        Design name for the title block (default None: ``"unnamed"``).
+    material : str or None, optional
+        Material line for the title block (default None: the sizing's default material).
+    date : str or None, optional
+        Date for the title block (default None: today, UTC).
+    sheet : bool, optional
+        Add the dimensions, frame and title block (default True).
+
+    Returns
+    -------
+    ezdxf.document.Drawing
+        The document (drawing units mm).
+    """
+    from .model import wheel_angle
+
+    al = -model.design.alpha0 if alpha is None else alpha
     doc = _new_doc()
     msp = doc.modelspace()
-    dr = model.driver
-    at = driver_layout(model)
-    add_part(msp, dr.disc.transformed(0.0, at["locking_disc"]), "DRIVER")
-    add_part(msp, dr.crank.transformed(0.0, at["crank"]), "CRANK")
-    add_part(msp, dr.pin.transformed(0.0, at["pin"]), "PIN")
-    rl, b, r = dr.locking_disc_radius_mm, dr.crank_radius_mm, model.design.pin_radius_mm
-    _cross(msp, at["locking_disc"], 1.1 * rl)
-    msp.add_circle(at["locking_disc"], rl, dxfattribs={"layer": "CONSTRUCTION"})
-    xc, yc = at["crank"]
-    _cross(msp, (xc, yc), 0.5 * rl)
-    _cross(msp, (xc + b, yc), 1.5 * r)
-    msp.add_line((xc, yc), (xc + b, yc), dxfattribs={"layer": "CENTER"})
-    msp.add_circle((xc, yc), b, dxfattribs={"layer": "CONSTRUCTION"})
-    xp, yp = at["pin"]
-    _cross(msp, (xp + b, yp), 1.5 * r)
+    _wheel_entities(msp, model, wheel_angle(model, al))
+    a = model.design.center_distance_mm
+    _driver_entities(msp, model, math.pi - al, (a, 0.0))
+    msp.add_line((0.0, 0.0), (a, 0.0), dxfattribs={"layer": "CENTER"})
     if sheet:
-        add_sheet(msp, sheet_info(model, "driver", design, material, date),
-                  driver_dimensions(model, at))
-    return _save(doc, path)
+        add_sheet(msp, sheet_info(model, "assembly", design, material, date),
+                  assembly_dimensions(model))
+    return doc
 
 
 def write_assembly_dxf(model: CadModel, path: str | os.PathLike[str],
@@ -434,19 +542,8 @@ def write_assembly_dxf(model: CadModel, path: str | os.PathLike[str],
     OutputError
         If the drawing fails ezdxf's audit or cannot be written.
     """
-    from .model import wheel_angle
-
-    al = -model.design.alpha0 if alpha is None else alpha
-    doc = _new_doc()
-    msp = doc.modelspace()
-    _wheel_entities(msp, model, wheel_angle(model, al))
-    a = model.design.center_distance_mm
-    _driver_entities(msp, model, math.pi - al, (a, 0.0))
-    msp.add_line((0.0, 0.0), (a, 0.0), dxfattribs={"layer": "CENTER"})
-    if sheet:
-        add_sheet(msp, sheet_info(model, "assembly", design, material, date),
-                  assembly_dimensions(model))
-    return _save(doc, path)
+    return _save(assembly_document(model, alpha, design=design, material=material,
+                                   date=date, sheet=sheet), path)
 
 
 # --- reading back -----------------------------------------------------------------------------

@@ -1,12 +1,13 @@
-"""Drawing sheets shared by the DXF and SVG writers: title block, frame and dimensions. [mm]
+"""Drawing sheets: title block, frame and dimensions. [mm]
 
 A sheet is the drawing's extents grown by a margin, with a frame around it and, below the
 drawing at the lower right, a title block (design name, part, material, thickness, scale,
 units, date, genevakit version): the title block lies outside the drawing's extents, so it
 never covers the geometry. The dimensions of each sheet (:func:`wheel_dimensions`,
 :func:`driver_dimensions`, :func:`assembly_dimensions`) are described once here, by their
-measurement points taken from the model, and drawn by each writer: DIMENSION entities in the
-DXF, lines with arrows and text in the SVG.
+measurement points taken from the model, and drawn as DIMENSION entities in the DXF
+(:mod:`~genevakit.cad.dxf_export`); the SVGs are the DXF sheets rendered by ezdxf
+(:mod:`~genevakit.cad.svg_export`).
 """
 
 from __future__ import annotations
@@ -306,12 +307,6 @@ class Dimension:
         t = math.radians(self.angle_deg)
         nx, ny = -math.sin(t) * self.offset_mm, math.cos(t) * self.offset_mm
         return ((self.p1[0] + nx, self.p1[1] + ny), (self.p2[0] + nx, self.p2[1] + ny))
-
-    @property
-    def label(self) -> str:
-        """The dimension's text: R, a diameter sign or nothing, and the value to 0.01 mm."""
-        prefix = {"radius": "R", "diameter": "\u00d8"}.get(self.kind, "")
-        return f"{prefix}{self.value_mm:.2f}"
 
 
 def _polar(c: Point, r: float, t: float) -> Point:
