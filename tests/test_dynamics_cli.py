@@ -130,7 +130,8 @@ def test_dynamics_csv_in_degrees_throughout(tmp_path, capsys):
     import pandas as pd
 
     assert main(["simulate", STANDARD, "--out", str(tmp_path), "--no-plots"]) == 0
-    capsys.readouterr()
+    out = capsys.readouterr().out
+    assert "rad/s" not in out and "residual speed" in out  # the printout in degrees too
     df = pd.read_csv(tmp_path / "paper_standard_combined_dynamics.csv")
     assert _angular_units(list(df.columns)) == {"deg", "deg_s", "deg_s2", "deg_s3"}
     # the speed is the angle's derivative in the same family: deg/s of deg over s (a column

@@ -676,14 +676,16 @@ class AntiBacklash:
             f"= {self.brake_crank_torque_N_m:.4g}; rigid drive: peak "
             f"+{self.kinetostatic_extra_peak_crank_torque_N_m:.4g} N m)",
             f"  exit: at the mouth eps2 {w.mouth_accel_deg_s2:.1f} -> "
-            f"{b.mouth_accel_deg_s2:.1f} deg/s^2, wheel speed {w.mouth_wheel_speed_rad_s:.3g} -> "
-            f"{b.mouth_wheel_speed_rad_s:.3g} rad/s; last contact ends at "
+            f"{b.mouth_accel_deg_s2:.1f} deg/s^2, wheel speed "
+            f"{math.degrees(w.mouth_wheel_speed_rad_s):.3g} -> "
+            f"{math.degrees(b.mouth_wheel_speed_rad_s):.3g} deg/s; last contact ends at "
             f"{w.last_contact_deg:.2f} -> "
             f"{b.last_contact_deg:.2f} deg, eps2 there {w.accel_before_release_deg_s2:.1f} -> "
             f"{b.accel_before_release_deg_s2:.1f} deg/s^2, after {w.accel_after_release_deg_s2:.1f}"
             f" -> {b.accel_after_release_deg_s2:.1f}; wheel {w.exit_wheel_angle_error_deg:+.4f} ->"
             f" {b.exit_wheel_angle_error_deg:+.4f} deg off its program at "
-            f"{w.exit_wheel_speed_rad_s:.3g} -> {b.exit_wheel_speed_rad_s:.3g} rad/s (braked to "
+            f"{math.degrees(w.exit_wheel_speed_rad_s):.3g} -> "
+            f"{math.degrees(b.exit_wheel_speed_rad_s):.3g} deg/s (braked to "
             f"rest at {b.rest_wheel_angle_error_deg:+.4f} deg); largest lag "
             f"{w.max_tracking_error_deg:.3f} -> {b.max_tracking_error_deg:.3f} deg",
         ]

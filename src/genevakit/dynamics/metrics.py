@@ -340,7 +340,8 @@ class DynamicsMetrics:
         return d
 
     def table_lines(self) -> list[str]:
-        """Two summary lines: the Table 2 values (deg/s^2), the events (deg crank), impacts.
+        """Two summary lines: the Table 2 values (deg/s^2), the events (deg crank), impacts,
+        the residual wheel speed (deg/s: angles in degrees throughout).
 
         Returns
         -------
@@ -354,7 +355,7 @@ class DynamicsMetrics:
             f"{self.flank_switch_deg:.2f} deg, last contact {self.last_contact_deg:.2f} deg; "
             f"settled at {self.entry_settled_deg:.1f} and {self.reversal_settled_deg:.1f} deg; "
             f"{self.impact_count} impacts, peak force {self.peak_contact_force_N:.4g} N, "
-            f"residual speed {self.residual_speed_rad_s:.3g} rad/s",
+            f"residual speed {math.degrees(self.residual_speed_rad_s):.3g} deg/s",
         ]
 
 
