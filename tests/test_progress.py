@@ -45,6 +45,16 @@ def test_fractions_end_in_a_final_line() -> None:
     assert len(t.getvalue()) == n
 
 
+def test_a_message_is_shown_after_the_bar() -> None:
+    t = Terminal()
+    p = Progress("report", stream=t, delay=0, every=0)
+    p(0.35, "sizing")
+    p(1.0, "report ready")
+    shown = _lines(t.getvalue())
+    assert any("35%" in x and ", sizing]" in x for x in shown)
+    assert "100%" in shown[-1] and ", report ready]" in shown[-1]
+
+
 def test_a_short_run_shows_nothing() -> None:
     t = Terminal()
     p = Progress("engagement study", stream=t)  # the default delay: 1 s

@@ -3,7 +3,9 @@
 One bar for every long run of the command line and of the studies, three ways to feed it:
 
 - as a callback of the fraction done (``Progress("simulate combined")`` is passed as the
-  ``progress`` of :meth:`genevakit.Geneva.simulate`): ``simulate combined:  37%|███▋ | ...``;
+  ``progress`` of :meth:`genevakit.Geneva.simulate`): ``simulate combined:  37%|███▋ | ...``,
+  with what is being done when the caller says (``progress(fraction, message)``, as
+  :func:`genevakit.report.write_report` calls it);
 - by counts (a study's evaluations): ``Progress(400, ..., unit="eval")``, ``update(n)``, with
   the rate and the time left counted over this run's work only (not what ``done`` reused);
 - by named phases (``genevakit cad``): ``phase("DXF")`` ends the running phase and starts the
@@ -129,7 +131,7 @@ class Progress:
         elif unit:
             fmt = bar + "{n_fmt}/{total_fmt} [{elapsed}<{remaining}, {rate_fmt}]"
         else:
-            fmt = bar + "[{elapsed}<{remaining}]"
+            fmt = bar + "[{elapsed}<{remaining}{postfix}]"
         wait = (0.0 if self.phases else DELAY_S) if delay is None else delay
         self._bar = _Bar(total=_count(self.total), initial=_count(done), desc=label,
                          unit=unit or "it",
@@ -156,14 +158,19 @@ class Progress:
         d = self._bar.format_dict
         return (d["n"] - d["initial"]) / d["elapsed"] if d["elapsed"] > 0 else 0.0
 
-    def __call__(self, fraction: float) -> None:
+    def __call__(self, fraction: float, message: str | None = None) -> None:
         """Set the fraction done (a callback of the runs that report one).
 
         Parameters
         ----------
         fraction : float
             The fraction of the work done, in [0, 1]; 1 ends the bar (its final line).
+        message : str, optional
+            What is being done, shown after the bar (the ``progress(fraction, message)``
+            callbacks of the report and the live designer); default None: none.
         """
+        if message is not None and self._bar is not None:
+            self._bar.set_postfix_str(message, refresh=False)
         step = min(max(float(fraction), 0.0), 1.0) * self.total - self._done
         if step > 0:
             self.update(step)
