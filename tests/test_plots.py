@@ -46,6 +46,12 @@ def saved(tmp_path_factory):
     study.write_text(f'design = "{DESIGN.as_posix()}"\n[study]\nkind = "sweep"\n'
                      'kinds = ["classic", "combined"]\n[study.grid]\n'
                      'clearance_mm = [0.05, 0.1]\njunction_angle_deg = [8.0, 12.0, 16.0]\n')
+    tolerances = out / "mc.toml"
+    tolerances.write_text(f'design = "{DESIGN.as_posix()}"\n[study]\nkind = "montecarlo"\n'
+                          'kinds = ["combined"]\nsamples = 8\nseed = 1\n'
+                          'limits = ["eps_a_deg_s2 <= 1000"]\n[study.tolerances]\n'
+                          'clearance_mm = { range = [0.05, 0.15] }\n'
+                          'center_distance_mm = { uniform = 0.05 }\n')
     figures: list[tuple[str, str, object]] = []
     original = genevakit.io.save_figure
 
@@ -62,6 +68,8 @@ def saved(tmp_path_factory):
             ("paper_packinghouse", ["engagement", str(DESIGN), "--clearances", "0.05,0.1",
                                     "--out", str(out / "e")]),
             ("paper_packinghouse", ["study", str(study), "--out", str(out / "t"),
+                                    "--no-progress"]),
+            ("paper_packinghouse", ["study", str(tolerances), "--out", str(out / "m"),
                                     "--no-progress"])]
     mp = pytest.MonkeyPatch()
     mp.setattr(genevakit.io, "save_figure", keep)
@@ -79,7 +87,7 @@ def saved(tmp_path_factory):
             "paper_packinghouse_combined_accel.png", "paper_packinghouse_combined_force.png",
             "sizing_torque.png", "sizing_pressure.png", "sizing_wear.png",
             "sizing_bearings.png", "paper_packinghouse_engagement.png", "sweep_lines.png",
-            "sweep_heatmap.png"} <= names, names
+            "sweep_heatmap.png", "mc_histograms.png", "mc_sensitivity.png"} <= names, names
     return figures
 
 
@@ -243,21 +251,21 @@ def _contrast(a, b):
     return (hi + 0.05) / (lo + 0.05)
 
 
-def test_heat_map_numbers_are_legible_against_their_cell(saved):
-    fig = _by_name(saved, "sweep_heatmap.png")
-    maps = [ax for ax in fig.axes if ax.images]
-    assert maps
-    for ax in maps:
+def test_colour_map_numbers_are_legible_against_their_cell(saved):
+    maps = [(file, ax) for file, _name, fig in saved for ax in fig.axes if ax.images]
+    assert {file for file, _ax in maps} >= {"sweep_heatmap.png", "mc_sensitivity.png"}
+    for file, ax in maps:
         im = ax.images[0]
         z = np.asarray(im.get_array(), dtype=float)
-        assert len(ax.texts) == np.isfinite(z).sum()  # 6 cells: every one has its number
+        if file == "sweep_heatmap.png":
+            assert len(ax.texts) == np.isfinite(z).sum()  # 6 cells: each has its number
         faint = []
         for t in ax.texts:
             i, j = (int(round(v)) for v in t.get_position())
             cell = im.cmap(im.norm(z[j, i]))
             if _contrast(t.get_color(), cell) < MIN_CONTRAST:
                 faint.append((t.get_text(), t.get_color(), cell))
-        assert not faint, faint
+        assert not faint, (file, faint)
         assert min(t.get_fontsize() for t in ax.texts) >= MIN_PT
 
 

@@ -108,6 +108,8 @@ def plot_contact_force(res: DynamicsResult, *, name: str | None = None,
                        law: str | None = None) -> Any:
     """Normal and friction force [N] and the penetration [mm] vs crank angle [deg].
 
+    The forces in the slot law's hue (friction lighter and dashed), the penetration grey.
+
     Parameters
     ----------
     res : DynamicsResult
@@ -115,7 +117,7 @@ def plot_contact_force(res: DynamicsResult, *, name: str | None = None,
     name : str or None, optional
         The design's name for the title (e.g. its file's stem). Default None.
     law : str or None, optional
-        The combined slot's law, for the title. Default None.
+        The combined slot's law, for the title and the colour. Default None.
 
     Returns
     -------
@@ -125,8 +127,9 @@ def plot_contact_force(res: DynamicsResult, *, name: str | None = None,
     fig = ps.new_figure(9.0, 6.8)
     ax, ax2 = fig.subplots(2, 1, sharex=True)
     x = np.degrees(res.alpha)
-    ax.plot(x, res.normal_force, color="#6a3d9a", lw=1.0, label="normal force")
-    ax.plot(x, res.friction_force, color="#33a02c", lw=1.0, ls="--",
+    hue = ps.law_colour(ps.slot_law(res.kind, law))
+    ax.plot(x, res.normal_force, color=hue, lw=1.0, label="normal force")
+    ax.plot(x, res.friction_force, color=ps.lighten(hue, 0.45), lw=1.4, ls="--",
             label="friction force on the pin (along t)")
     _events(ax, res)
     ax.set_ylabel(ps.axis_label("force", "N"))
