@@ -20,6 +20,11 @@ save_figure(contour_figure(g.program()), OUT + "/c.png")
 save_figure(plots.plot_acceleration(g.simulate(warn=False)), OUT + "/a.png")
 save_figure(g.simulate(warn=False).plot(), OUT + "/r.png")
 save_figure(g.program().plot(), OUT + "/p.png")
+from genevakit.optimal.plots import comparison_figure
+from genevakit.sizing.plots import torque_figure
+save_figure(torque_figure(g.size()), OUT + "/t.png")
+save_figure(comparison_figure(g.replace(synthesis={"objective": "peak_acceleration"}).optimal),
+            OUT + "/o.png")
 import sys
 print(matplotlib.rcParams._get_backend_or_none(), "matplotlib.pyplot" in sys.modules)
 """
@@ -31,7 +36,8 @@ def test_figures_do_not_choose_a_backend(tmp_path):
                          env=env, capture_output=True, text=True, timeout=300, check=True)
     assert out.stdout.split() == ["None", "False"]
     assert all((tmp_path / n).stat().st_size > 1000 for n in ("m.png", "c.png", "a.png",
-                                                                   "r.png", "p.png"))
+                                                                   "r.png", "p.png", "t.png",
+                                                                   "o.png"))
 
 
 def test_code_says_what_it_does_not_its_history():
