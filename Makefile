@@ -51,7 +51,8 @@ docs: $(VENV)/.installed-docs
 	$(AOT_BUILD)
 	$(BIN)/sphinx-build -W --keep-going -q -b html docs docs/_build/html
 
-bench: $(VENV)/.installed
+# the test extra brings the peer (Exudyn) the comparison benchmark runs against
+bench: $(VENV)/.installed-test
 	$(AOT_BUILD)
 	$(BIN)/python benchmarks/run.py
 
