@@ -103,6 +103,8 @@ def write_index_gif(model: CadModel, path: str | os.PathLike[str], frames: int =
     from matplotlib.patches import Circle, PathPatch
     from matplotlib.transforms import Affine2D
 
+    from .. import plot_style as ps
+
     d = model.design
     a = d.center_distance_mm
     a0 = d.alpha0 + math.radians(margin_deg)
@@ -129,8 +131,9 @@ def write_index_gif(model: CadModel, path: str | os.PathLike[str], frames: int =
         ax.add_patch(patch)
     ax.plot([0.0, a], [0.0, 0.0], color="0.6", lw=0.4, ls="-.")
     mark, = ax.plot([], [], "o", color="#d00000", ms=4, zorder=5)
-    text = ax.text(0.02, 0.02, "", transform=ax.transAxes, fontsize=7, va="bottom")
-    title = ax.set_title("", fontsize=8)
+    ps.style_axes(ax, grid=False)
+    text = ax.text(0.02, 0.02, "", transform=ax.transAxes, fontsize=ps.SMALL_PT, va="bottom")
+    title = ax.set_title("", fontsize=ps.TEXT_PT)
     del rw
 
     def draw(i: int) -> Any:
