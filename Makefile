@@ -39,6 +39,8 @@ test: $(VENV)/.installed-test
 	$(AOT_BUILD)
 	@# the browser tests drive Debian's chromium (Playwright never downloads a browser here)
 	command -v chromium >/dev/null || (apt-get update && apt-get install -y chromium)
+	@# the report's print tests render the PDF's pages with poppler (pdftoppm, pdftotext)
+	command -v pdftoppm >/dev/null || (apt-get update && apt-get install -y poppler-utils)
 	$(BIN)/ruff check src tests benchmarks docs
 	$(BIN)/mypy
 	$(BIN)/lint-imports

@@ -47,7 +47,9 @@ def test_self_contained(report_text: str, report_file: Path) -> None:
     assert not re.search(r"""<(script|link|img|iframe)[^>]+(src|href)=["']?(https?:)?//""",
                          report_text, re.I)
     assert "<script src" not in report_text and "<link " not in report_text
-    assert plotly_js()[:200] in report_text  # the Plotly package's own bundle, inlined
+    # static figures by default: no plotly.js, a file of well under a megabyte
+    assert plotly_js()[:200] not in report_text and len(report_text.encode()) < 1_500_000
+    assert report_text.count('<div class="plot-static"><svg') == 3
     assert not [p for p in report_file.parent.iterdir() if p.name != "report.html"]  # atomic
 
 
@@ -121,7 +123,13 @@ def test_extra_sections_hook() -> None:
                       figure=fig, note="from the sizing tool")])
     assert "<h2>Sizing &lt;results&gt;</h2>" in text
     assert "<th>J_kg_m2</th>" in text and '<div class="plot" id="extra-0">' in text
-    assert '"extra-0":{"data"' in text
+    assert '<div class="plot" id="extra-0"><div class="plot-static"><svg' in text
+    # a figure the static renderer cannot draw (a bar chart) goes to Plotly, inlined
+    bars = {"data": [{"type": "bar", "x": ["a", "b"], "y": [3, 4]}], "layout": {}}
+    text = report_html(df, dynamics=False, cad=False, sizing=False,
+                       extra_sections=[ReportSection("Bars", figure=bars)])
+    assert '<div class="plot" id="extra-0"></div>' in text and '"extra-0":{"data"' in text
+    assert '<script id="gk-plotly">' in text
     assert "not run" in text and "CAD not built" in text
 
 
@@ -158,13 +166,13 @@ def test_report_renders_offline(report_file: Path, tmp_path: Path,
         pg.on("request", lambda r: requests.append(r.url))
         pg.route(re.compile(r"^(?!file:|data:).*"), lambda route: route.abort())
         pg.goto(report_file.as_uri())
-        pg.wait_for_function("document.querySelectorAll('.plot .main-svg').length >= 3",
-                             timeout=30000)
         ids = pg.evaluate("Array.from(document.querySelectorAll('.plot')).map(d => d.id)")
         assert {"fig-motion", "fig-slot", "fig-dynamics"} <= set(ids)
-        for i in ids:
-            assert pg.locator(f"#{i} svg.main-svg").count() >= 1, i
-            assert pg.locator(f"#{i} path.js-line").count() >= 2, i  # drawn traces
+        for i in ids:  # the static figures, drawn at the page's width
+            box = pg.locator(f"#{i} .plot-static svg").bounding_box()
+            assert box is not None and box["width"] > 600 and box["height"] > 250, i
+            assert pg.locator(f"#{i} .plot-static svg path").count() >= 4, i  # drawn traces
+        assert pg.locator("button.gk-live").count() == 0
         assert pg.locator(".drawings svg").count() == 3
         assert pg.locator("#anim svg path").count() >= 2
         assert pg.locator("td.res.fail").count() >= 3  # the classic slot's jumps at entry
@@ -177,3 +185,32 @@ def test_report_renders_offline(report_file: Path, tmp_path: Path,
         pg.emulate_media(media="print")
         pg.pdf(path=str(pdf), format="A4")  # printing works with the print CSS
         assert pdf.read_bytes()[:5] == b"%PDF-" and pdf.stat().st_size > 50_000
+
+
+def test_interactive_figures_offline(tmp_path: Path) -> None:
+    # --interactive: plotly.js inlined as text, compiled when a figure's button is clicked
+    out = tmp_path / "r.html"
+    assert main(["report", str(EXAMPLE), "--out", str(out), "--no-cad", "--no-sizing",
+                 "--interactive"]) == 0
+    text = out.read_text(encoding="utf-8")
+    assert '<script type="text/plain" id="gk-plotly">' in text
+    requests: list[str] = []
+    with browser_context(tmp_path / "chromium", offline=True) as ctx:
+        pg = ctx.new_page()
+        errors: list[str] = []
+        pg.on("pageerror", lambda e: errors.append(str(e)))
+        pg.on("request", lambda r: requests.append(r.url))
+        pg.goto(out.as_uri())
+        assert pg.evaluate("typeof window.Plotly") == "undefined"  # not compiled on load
+        assert pg.locator("button.gk-live").count() == 3
+        pg.locator("#fig-slot button.gk-live").click()
+        pg.wait_for_function("document.querySelector('#fig-slot .plot-live .main-svg')",
+                             timeout=60000)
+        assert pg.locator("#fig-slot path.js-line").count() >= 2  # Plotly drew the traces
+        assert not pg.locator("#fig-slot .plot-static").is_visible()
+        assert pg.locator("#fig-motion .plot-static").is_visible()  # the others stay static
+        pg.emulate_media(media="print")  # printed, the static drawing again
+        assert pg.locator("#fig-slot .plot-static").is_visible()
+        assert not pg.locator("#fig-slot .plot-live").is_visible()
+        assert [u for u in requests if not u.startswith(("file:", "data:"))] == []
+        assert not errors, errors

@@ -40,7 +40,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
 
 #: command name -> (extra, import names) it cannot run without, checked before any work
 REQUIRES: dict[str, tuple[str, tuple[str, ...] | None]] = {
-    "report": ("web", ("plotly",)),
+    "report": ("web", ("plotly", "jinja2")),
     "serve": ("web", None),
     "study": ("study", ("pyarrow",)),
 }

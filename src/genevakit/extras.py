@@ -3,7 +3,8 @@
 =========  ==================================  ==============================================
 extra      packages (import names)             what needs them
 =========  ==================================  ==============================================
-``web``    plotly, starlette, uvicorn          ``genevakit report``, ``genevakit serve``
+``web``    plotly, starlette, uvicorn,         ``genevakit report``, ``genevakit serve``
+           jinja2 (the report's templates)
 ``study``  pyarrow, distributed (Dask)         ``genevakit study`` (Dask for ``--workers`` > 1
                                                and ``--scheduler``)
 ``step``   OCP (cadquery-ocp)                  ``genevakit cad --step``
@@ -26,7 +27,7 @@ from .errors import MissingExtraError
 
 #: extra -> the import names of the packages it installs
 EXTRAS: dict[str, tuple[str, ...]] = {
-    "web": ("plotly", "starlette", "uvicorn"),
+    "web": ("plotly", "starlette", "uvicorn", "jinja2"),
     "study": ("pyarrow", "distributed"),
     "step": ("OCP",),
     "peer": ("exudyn",),

@@ -3,8 +3,11 @@
 - :mod:`.build` -- collects the content of a :class:`genevakit.Geneva` (:class:`ReportData`,
   extra :class:`ReportSection`)
 - :mod:`.figures` -- Plotly figure dicts (shared with the live designer)
-- :mod:`.html` -- renders one HTML file with plotly.js, styles and drawings inlined
-- :mod:`.assets` -- plotly.js, the mechanism animation and the CSS, from installed packages
+- :mod:`.html` -- renders one HTML file (Jinja2 templates) with styles, scripts and drawings
+  inlined
+- :mod:`.figure_svg` -- the figures as static SVG (Matplotlib)
+- :mod:`.pdf` -- the HTML printed to an A4 PDF by headless Chromium
+- :mod:`.assets` -- plotly.js, the scripts and the CSS, from installed packages
 """
 
 from __future__ import annotations
@@ -24,7 +27,7 @@ __all__ = ["ReportData", "ReportSection", "build_report", "report_html", "write_
 
 def report_html(g: Geneva, *, source: str = "", dynamics: bool = True, cad: bool = True,
                 sizing: bool = True, extra_sections: Sequence[ReportSection] = (),
-                progress: Progress | None = None) -> str:
+                progress: Progress | None = None, interactive: bool = False) -> str:
     """The report of a :class:`genevakit.Geneva` as an HTML string (what it has computed
     already is not computed again).
 
@@ -47,6 +50,10 @@ def report_html(g: Geneva, *, source: str = "", dynamics: bool = True, cad: bool
     progress : callable or None, optional
         Called as ``progress(fraction, message)`` with the fraction done in [0, 1] and what
         is being computed (default None: not reported).
+    interactive : bool, optional
+        Also inline plotly.js (about 4.6 MB) so that a click turns each figure into a Plotly
+        figure with zoom and hover (default False: static SVG figures, a small file that
+        opens at once).
 
     Returns
     -------
@@ -57,7 +64,7 @@ def report_html(g: Geneva, *, source: str = "", dynamics: bool = True, cad: bool
 
     kw: dict[str, Any] = {} if progress is None else {"progress": progress}
     return render(build_report(g, source=source, dynamics=dynamics, cad=cad, sizing=sizing,
-                               extra_sections=extra_sections, **kw))
+                               extra_sections=extra_sections, **kw), interactive=interactive)
 
 
 def write_report(g: Geneva, path: str | os.PathLike[str], **kwargs: Any) -> Path:
@@ -71,7 +78,7 @@ def write_report(g: Geneva, path: str | os.PathLike[str], **kwargs: Any) -> Path
         The HTML file to write (replaced if it exists).
     **kwargs : Any
         The keyword options of :func:`report_html` (``source``, ``dynamics``, ``cad``,
-        ``sizing``, ``extra_sections``, ``progress``).
+        ``sizing``, ``extra_sections``, ``progress``, ``interactive``).
 
     Returns
     -------

@@ -1,5 +1,6 @@
 """Static assets of the report and the live designer: plotly.js (from the Plotly package),
-``mechanism.js`` (the SVG animation) and ``report.css``; all read from installed packages, so
+``mechanism.js`` (the SVG animation), ``report.js`` (the report's figures and animation) and
+``report.css``; all read from installed packages, so
 the report and the app need no network."""
 
 from __future__ import annotations
@@ -26,5 +27,5 @@ def plotly_js() -> str:
 
 @functools.cache
 def static_text(name: str) -> str:
-    """A file of ``genevakit/report/static`` (``mechanism.js``, ``report.css``)."""
+    """A file of ``genevakit/report/static`` (``mechanism.js``, ``report.js``, ``report.css``)."""
     return (resources.files("genevakit.report") / "static" / name).read_text(encoding="utf-8")
