@@ -83,28 +83,73 @@ def test_evaluate(client: TestClient) -> None:
     assert j["kin"]["animation"]["wheel_path"].startswith("M ")
 
 
-def test_valid_ranges_agree_with_the_core(client: TestClient) -> None:
-    """Just inside each finite end of a reported range the design is accepted, just outside
-    it is rejected with a message naming some input."""
-    ranges = client.get("/api/evaluate").json()["ranges"]
+#: Designs (queries on top of the paper's example) whose ranges are probed: the example; the
+#: crank radius and the angles following a and z (the centre distance and the slots then bind
+#: through another key's limit); few slots with a fast crank (the pin's speed binds); a wide
+#: clearance and a large junction angle.
+RANGE_DESIGNS = [
+    {},
+    {"crank_radius_mm": "", "alpha0_deg": "", "beta0_deg": ""},
+    {"slots": "4", "crank_radius_mm": "", "alpha0_deg": "", "beta0_deg": "",
+     "crank_speed_rpm": "900"},
+    {"clearance_mm": "2.5", "junction_angle_deg": "40", "pin_radius_mm": "6"},
+]
+
+
+def _probe_ends(client: TestClient, base: dict[str, str], key: str,
+                r: dict[str, Any]) -> None:
+    """Just inside each finite end of a reported range the design is accepted (at the end
+    itself when it is included), just outside it is refused with a message naming an input."""
+    integer = key in ("slots", "synthesis.entry_order", "synthesis.junction_order")
+    for end, sign in (("min", -1), ("max", 1)):
+        v = r[end]
+        if v is None:
+            continue
+        inc = r[f"{end}_inclusive"]
+        if integer:
+            inside, outside = (v, v + sign) if inc else (v - sign, v)
+        else:
+            eps = 1e-7 * max(1.0, abs(v))
+            inside = v if inc else v - sign * eps
+            outside = v + sign * eps
+        ok = client.get("/api/evaluate", params={**base, key: repr(inside)})
+        assert ok.status_code == 200, (base, key, end, inside, ok.json())
+        bad = client.get("/api/evaluate", params={**base, key: repr(outside)})
+        assert bad.status_code == 400, (base, key, end, outside)
+        assert ":" in bad.json()["error"]
+
+
+@pytest.mark.parametrize("base", RANGE_DESIGNS)
+def test_valid_ranges_agree_with_the_core(client: TestClient, base: dict[str, str]) -> None:
+    """Each hint's ends are what the validation accepts: probed at both ends of every
+    control's range, for designs where different limits bind."""
+    ranges = client.get("/api/evaluate", params=base).json()["ranges"]
+    assert set(ranges) == {c.key for c in state.CONTROLS}
     for key, r in ranges.items():
-        integer = key in ("slots", "synthesis.entry_order", "synthesis.junction_order")
-        for end, sign in (("min", -1), ("max", 1)):
-            v = r[end]
-            if v is None:
-                continue
-            inc = r[f"{end}_inclusive"]
-            if integer:
-                inside, outside = (v, v + sign) if inc else (v - sign, v)
-            else:
-                eps = 1e-7 * max(1.0, abs(v))
-                inside = v if inc else v - sign * eps
-                outside = v + sign * eps
-            ok = client.get("/api/evaluate", params={key: str(inside)})
-            assert ok.status_code == 200, (key, inside, ok.json())
-            bad = client.get("/api/evaluate", params={key: str(outside)})
-            assert bad.status_code == 400, (key, outside)
-            assert ":" in bad.json()["error"]
+        _probe_ends(client, base, key, r)
+
+
+def test_valid_ranges_are_the_described_limits(client: TestClient) -> None:
+    """Where a key's own limit binds, its hint is that limit as genevakit.design_keys
+    describes it (the validation's named constants), not a second copy: the slots of the
+    paper's example end at 3 below and MAX_SLOTS cannot be reached (the slots merge first,
+    which the validation says), the clearance at r/2, the orders at their constants."""
+    from genevakit.classic import MAX_ORDER
+    from genevakit.design import MAX_CLEARANCE_FRACTION, MAX_SLOTS, MIN_CRANK_SPEED_RPM
+    from genevakit.synthesis import MAX_ENTRY_ORDER
+
+    r = client.get("/api/evaluate").json()["ranges"]
+    assert r["slots"]["min"] == 3 and r["slots"]["max"] < MAX_SLOTS
+    assert r["clearance_mm"]["max"] == MAX_CLEARANCE_FRACTION * 12.0
+    assert r["crank_speed_rpm"]["min"] == MIN_CRANK_SPEED_RPM
+    assert r["junction_angle_deg"] == {"min": 0.0, "max": 72.0, "min_inclusive": True,
+                                       "max_inclusive": False}
+    assert (r["synthesis.entry_order"]["max"], r["synthesis.junction_order"]["max"]) == (
+        MAX_ENTRY_ORDER, MAX_ORDER)
+    # the slots' hint ends where the validation starts refusing z + 1: the slots merge
+    bad = client.get("/api/evaluate", params={"slots": str(r["slots"]["max"] + 1)})
+    assert bad.status_code == 400
+    assert "neighbouring slots do not merge" in bad.json()["error"]
 
 
 #: A bug planted in the worker processes of a server (they run this at their start): the
@@ -181,6 +226,71 @@ def test_jobs_dynamics(client: TestClient) -> None:
     assert client.get("/api/jobs/unknown").status_code == 404
 
 
+def _wait_job(client: TestClient, jid: str) -> dict[str, Any]:
+    end = time.monotonic() + 120
+    while True:
+        j = client.get(f"/api/jobs/{jid}").json()
+        if j["status"] != "running" or time.monotonic() > end:
+            return dict(j)
+        time.sleep(0.1)
+
+
+def test_speculative_cad_job(client: TestClient) -> None:
+    """A CAD job started ahead of a click gives way to the next design's, is the job the
+    click then gets (one computation), and never starts while a job somebody asked for runs;
+    what the click gets is the whole CAD result, checks and verdict included."""
+    spec = {"X-Geneva-Speculative": "1"}
+    a, b = {"clearance_mm": "0.17"}, {"clearance_mm": "0.18"}
+    first = client.post("/api/jobs/cad", params=a, headers=spec)
+    assert first.status_code == 200
+    second = client.post("/api/jobs/cad", params=b, headers=spec).json()
+    assert client.get(f"/api/jobs/{first.json()['id']}").json()["status"] == "cancelled"
+    click = client.post("/api/jobs/cad", params=b).json()
+    assert click["id"] == second["id"]  # the click finds the job under way
+    declined = client.post("/api/jobs/cad", params={"clearance_mm": "0.19"}, headers=spec)
+    assert declined.status_code == 202 and "declined" in declined.json()
+    done = _wait_job(client, click["id"])
+    assert done["status"] == "done", done
+    result = done["result"]
+    assert result["kind"] == "combined" and set(result["svgs"]) == {"wheel", "driver",
+                                                                      "assembly"}
+    assert result["checks"]["checks"] and result["verdict"]["headline"]
+    # once asked for, a later speculation of another design does not cancel it
+    other = client.post("/api/jobs/cad", params=a, headers=spec).json()
+    assert client.get(f"/api/jobs/{click['id']}").json()["status"] == "done"
+    client.delete(f"/api/jobs/{other['id']}")
+
+
+def test_server_timing_splits_the_answer(client: TestClient) -> None:
+    """The Server-Timing header adds up to the server's time: a new design's time is the
+    worker's (its computation inside), a cached one's nothing of the worker."""
+    params = {"clearance_mm": "0.1234"}
+    new = client.get("/api/evaluate", params=params)
+    parts = dict(p.split(";dur=") for p in new.headers["server-timing"].split(", "))
+    dur = {k: float(v) for k, v in parts.items()}
+    assert set(dur) == {"design", "worker", "compute", "trim"}
+    assert 0 < dur["compute"] <= dur["worker"] <= new.json()["server_ms"]
+    again = client.get("/api/evaluate", params=params)
+    assert again.json()["cached"] is True
+    assert "worker;dur=0.0" in again.headers["server-timing"]
+
+
+def test_page_bundle_is_the_plotly_package_s_release() -> None:
+    """The page's plotly.js basic bundle is the release the Plotly package ships (the
+    figures are made for that release's schema)."""
+    from importlib import resources
+
+    from genevakit.report import assets
+    from genevakit.web.app import PLOTLY_BUNDLE
+
+    head = (resources.files("genevakit.web") / "static" / PLOTLY_BUNDLE).read_text()[:200]
+    full = assets.plotly_js()[:200]
+    version = re.compile(r"plotly\.js(?: \(basic - minified\))? v(\d+\.\d+\.\d+)")
+    mb, mf = version.search(head), version.search(full)
+    assert mb and mf and "basic" in head
+    assert mb.group(1) == mf.group(1)
+
+
 def test_dxf_zip(client: TestClient) -> None:
     import ezdxf
 
@@ -205,9 +315,10 @@ def test_page_needs_no_network(client: TestClient) -> None:
         assert r.status_code == 200
         assert not EXTERNAL.search(r.text), name
     assert not EXTERNAL.search(page.text)
-    js = client.get("/static/plotly.min.js")
+    js = client.get("/static/plotly-basic.min.js")
     assert js.headers["content-type"].startswith("application/javascript")
     assert len(js.text) > 1_000_000
+    assert client.get("/static/plotly.min.js").status_code == 404  # the page loads the above
     assert client.get("/static/../pyproject.toml").status_code == 404
 
 

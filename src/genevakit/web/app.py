@@ -2,8 +2,8 @@
 
 Routes (the design travels as the URL query, see :mod:`genevakit.web.state`):
 
-- ``GET /``: the page; ``GET /static/NAME``: its scripts and styles, and plotly.js from the
-  Plotly package (no CDN: works offline)
+- ``GET /``: the page; ``GET /static/NAME``: its scripts and styles, and plotly.js's basic
+  bundle (:data:`PLOTLY_BUNDLE`, shipped with the package: no CDN, works offline)
 - ``GET /api/schema``: the controls (keys, units, slider ends) and the base design
 - ``GET /api/evaluate?QUERY``: kinematics, contours, checks, figures and the animation data;
   answers are cached by design (a repeated design is not computed again), the figures
@@ -32,6 +32,7 @@ traceback goes to the server log, never to the page).
 
 from __future__ import annotations
 
+import asyncio
 import contextlib
 import io
 import json
@@ -41,6 +42,7 @@ import time
 import zipfile
 from collections import Counter
 from collections.abc import AsyncIterator, Callable, Mapping, Sequence
+from concurrent.futures import ThreadPoolExecutor
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -82,13 +84,19 @@ log = logging.getLogger("genevakit.web")
 TASKS = ("dynamics", "cad", "report")
 STATIC_TYPES = {".js": "application/javascript; charset=utf-8",
                 ".css": "text/css; charset=utf-8", ".html": "text/html; charset=utf-8"}
-#: Designs a server keeps (each its Geneva with its own bounded cache, and its answers).
-DESIGNS = 64
+#: Designs a server keeps (each its validated Geneva, computed nothing, and its answer of
+#: about 90 kB): a few minutes of slider moves.
+DESIGNS = 256
 #: Keys a request's query may hold, and its length: a design has a few dozen. [-, chars]
 MAX_QUERY_ITEMS = 200
 MAX_QUERY_CHARS = 16_384
 #: How often a request that waits for its task checks that its client is still there. [s]
 DISCONNECT_POLL_S = 0.1
+#: The page's plotly.js: the basic bundle of the plotly.js release the Plotly package ships
+#: (scatter, bar and pie traces; the page draws scatter traces only), 1.2 MB instead of the
+#: full bundle's 4.8 MB, so that a fresh page compiles it in a fraction of the time (its MIT
+#: licence is ``static/plotly-basic.LICENSE``).
+PLOTLY_BUNDLE = "plotly-basic.min.js"
 #: Placeholder of the token in ``static/index.html``.
 TOKEN_PLACEHOLDER = "__GENEVA_TOKEN__"
 #: Headers of the page: never cached (it carries this server run's token), never framed.
@@ -155,6 +163,9 @@ class Designer:
         self.jobs = JobRunner(threads=self.pool.capacity(BATCH),
                               abandon_s=self.budgets.job_abandon_s)
         self.designs: LRU[DesignEntry] = LRU(DESIGNS)
+        #: Threads that find the valid ranges of the designs evaluated.
+        self.ranges_threads = ThreadPoolExecutor(max_workers=2,
+                                                 thread_name_prefix="genevakit-ranges")
 
     # --- state ---------------------------------------------------------------------------
     def design(self, request: Request) -> tuple[DesignEntry, str, str]:
@@ -372,11 +383,13 @@ def _lifespan(g: Designer) -> Callable[[Starlette], Any]:
     @contextlib.asynccontextmanager
     async def lifespan(app: Starlette) -> AsyncIterator[None]:
         g.pool.prestart()
+        g.ranges_threads.submit(state.ranges, g.base)  # imports its modules, in the back
         try:
             yield
         finally:
             g.jobs.shutdown()
             g.pool.shutdown()
+            g.ranges_threads.shutdown(wait=False, cancel_futures=True)
 
     return lifespan
 
@@ -416,7 +429,7 @@ def create_app(base_file: str | None = None, *, budgets: Budgets | None = None,
     token = make_token()
     hosts = HostRule(host, allow_hosts)
     refused: Counter[str] = Counter()
-    plotly_js = assets.plotly_js()
+    plotly_js = _static(PLOTLY_BUNDLE)
     page = _static("index.html").replace(TOKEN_PLACEHOLDER, token)
 
     async def index(request: Request) -> Response:
@@ -424,9 +437,10 @@ def create_app(base_file: str | None = None, *, budgets: Budgets | None = None,
         return HTMLResponse(page, headers=PAGE_HEADERS)
 
     async def static(request: Request) -> Response:
-        """``GET /static/NAME``: the page's scripts and styles, plotly.js; 404 for another name."""
+        """``GET /static/NAME``: the page's scripts and styles, plotly.js; 404 for another
+        name."""
         name = request.path_params["name"]
-        if name == "plotly.min.js":
+        if name == PLOTLY_BUNDLE:
             text = plotly_js
         elif name in ("mechanism.js", "report.css"):
             text = assets.static_text(name)
@@ -447,26 +461,48 @@ def create_app(base_file: str | None = None, *, budgets: Budgets | None = None,
         """``GET /api/evaluate?QUERY``: the design's evaluation as JSON, less what the page has.
 
         Computed in a worker process the first time, from the cache after; the answer adds
-        ``cached`` and ``server_ms`` (the server's time in ms).
+        ``cached`` and ``server_ms`` (the server's time in ms), and the ``Server-Timing``
+        header splits it: ``design`` (reading and validating the query), ``worker`` (the
+        task in a worker process, its round trip included; 0 when cached), ``compute`` (the
+        answer's computation in the worker, when it was made) and ``trim`` [ms].
         """
         t0 = time.perf_counter()
         entry, key, _q = g.design(request)  # validation only (~0.1 ms)
+        t1 = time.perf_counter()
         cached = entry.answer is not None  # made before: answered at once
         if entry.answer is None:
-            entry.answer = await g.run(request, "evaluate", entry, key, lane=INTERACTIVE)
+            # the valid ranges (validation only, a few ms) in a thread of this process
+            # while the worker computes the rest
+            ranges = g.ranges_threads.submit(state.ranges, entry.geneva)
+            ans = await g.run(request, "evaluate", entry, key, lane=INTERACTIVE)
+            entry.answer = {**ans, "ranges": await asyncio.wrap_future(ranges)}
+        t2 = time.perf_counter()
         ans = trimmed(entry.answer, request.headers.get("x-geneva-geometry", ""),
                       request.headers.get("x-geneva-figures", ""))
+        t3 = time.perf_counter()
+        compute = 0.0 if cached else float(entry.answer.get("compute_ms", 0.0))
+        timing = ", ".join(f"{n};dur={1e3 * dt:.1f}" for n, dt in
+                           (("design", t1 - t0), ("worker", t2 - t1),
+                            ("compute", 1e-3 * compute), ("trim", t3 - t2)))
         return JSONResponse({**ans, "cached": cached,
-                             "server_ms": round(1e3 * (time.perf_counter() - t0), 1)})
+                             "server_ms": round(1e3 * (time.perf_counter() - t0), 1)},
+                            headers={"Server-Timing": timing})
 
     async def start_job(request: Request) -> Response:
-        """``POST /api/jobs/{dynamics,cad,report}?QUERY``: start a job; JSON of the job (its ID)."""
+        """``POST /api/jobs/{dynamics,cad,report}?QUERY``: start a job; JSON of the job (its ID).
+
+        With the header ``X-Geneva-Speculative: 1`` the job is started ahead of a click
+        (:mod:`.jobs`): only when no other job runs, else 202 with ``{"declined": reason}``.
+        """
         name = request.path_params["task"]
         if name not in TASKS:
             raise ParameterError("task", name, f"one of {', '.join(TASKS)}")
         entry, key, query = g.design(request)
+        speculative = request.headers.get("x-geneva-speculative", "") == "1"
         job = g.jobs.submit(name, key, lambda: g.pool.reserve(BATCH),
-                            g.job_work(name, entry, key, query))
+                            g.job_work(name, entry, key, query), speculative=speculative)
+        if job is None:
+            return JSONResponse({"declined": "another job runs"}, status_code=202)
         return JSONResponse(job.to_dict(with_result=False))
 
     def _no_job() -> Response:

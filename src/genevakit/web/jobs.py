@@ -5,7 +5,10 @@ the server waits for it and relays its progress. The page polls ``/api/jobs/{id}
 progress (0..1 and a message) and the result, and cancels a job it no longer wants
 (``DELETE /api/jobs/{id}``: its worker is killed); a job whose status nobody asked for during
 ``abandon_s`` is cancelled too (its page is gone). Results of the same task for the same
-design are reused, so a second click costs nothing.
+design are reused, so a second click costs nothing. A job may be started speculatively
+(the page asks for the CAD of a design it has shown for a while, before anyone clicks): such a
+job starts only when no other job runs, gives way (is cancelled) as soon as another job or
+another speculative job starts, and becomes an ordinary job when it is asked for.
 """
 
 from __future__ import annotations
@@ -56,6 +59,8 @@ class Job:
         Set when the job is no longer wanted; default a new event.
     lock : threading.Lock, optional
         Guards the job's state; default a new lock.
+    speculative : bool, optional
+        True while nobody has asked for the job: started ahead of a click (default False).
     """
 
     id: str
@@ -69,6 +74,7 @@ class Job:
     seen: float = field(default_factory=time.monotonic)  #: last status request [monotonic s]
     cancel_requested: threading.Event = field(default_factory=threading.Event, repr=False)
     lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
+    speculative: bool = False
 
     def report(self, fraction: float, message: str) -> None:
         """Record the job's progress (clipped to [0, 1], never going back) and its message.
@@ -157,10 +163,12 @@ class JobRunner:
         self.abandon_s = abandon_s
 
     def submit(self, task: str, key: str, reserve: Callable[[], Reservation],
-               work: Work) -> Job:
+               work: Work, *, speculative: bool = False) -> Job | None:
         """Start ``work`` unless the same task for the same design ran or runs (then that
         job); ``reserve()`` takes the job's place in the worker pool, or raises
-        :class:`~genevakit.web.pool.PoolBusyError` (nothing started).
+        :class:`~genevakit.web.pool.PoolBusyError` (nothing started). A new job cancels the
+        speculative jobs that run for other designs or tasks; a speculative one starts only
+        when no other job runs (else None).
 
         Parameters
         ----------
@@ -173,11 +181,14 @@ class JobRunner:
             :class:`~genevakit.web.pool.Reservation`.
         work : callable
             The job's work, ``work(job, reservation, cancelled)`` -> its result.
+        speculative : bool, optional
+            Started ahead of a click (default False): see the module docstring.
 
         Returns
         -------
-        Job
-            The new job, or the running or finished job of the same task and design.
+        Job or None
+            The new job, or the running or finished job of the same task and design (asked
+            for now, unless ``speculative``); None if a speculative job was not started.
 
         Raises
         ------
@@ -189,9 +200,18 @@ class JobRunner:
             old_job = self._jobs.get(jid) if jid is not None else None
             if old_job is not None and old_job.status in ("running", "done"):
                 old_job.seen = time.monotonic()
+                old_job.speculative = old_job.speculative and speculative
                 return old_job
+            running = [j for j in self._jobs.values() if j.status == "running"]
+            if speculative and any(not j.speculative for j in running):
+                return None  # a job somebody asked for runs: it keeps the worker
+            for j in running:  # ahead of a click that did not come: gives way
+                if j.speculative:
+                    j.cancel_requested.set()
+                    j.finish("cancelled", error="cancelled (started ahead of a click, "
+                                                "superseded)")
             reservation = reserve()
-            job = Job(uuid.uuid4().hex[:12], task, key)
+            job = Job(uuid.uuid4().hex[:12], task, key, speculative=speculative)
             self._jobs[job.id] = job
             self._by_key[(task, key)] = job.id
             while len(self._jobs) > self._keep:

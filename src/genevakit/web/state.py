@@ -17,6 +17,8 @@ from collections.abc import Iterable, Mapping
 from dataclasses import asdict, dataclass
 from typing import Any
 
+import numpy as np
+
 from ..design_file import apply_changes
 from ..geneva import Geneva
 
@@ -175,23 +177,41 @@ def toml_text(data: Mapping[str, Any], header: str = "") -> str:
 
 
 def order_limits() -> dict[str, tuple[int, int]]:
-    """Allowed entry and junction orders of the synthesis (inclusive).
+    """Allowed entry and junction orders of the synthesis (inclusive), as
+    :mod:`genevakit.design_keys` describes them.
 
     Returns
     -------
     dict of str to tuple of (int, int)
         ``entry_order`` and ``junction_order`` -> (lowest, highest).
     """
-    from ..classic import MAX_ORDER
-    from ..synthesis import MAX_ENTRY_ORDER
+    from ..design_keys import section
 
-    return {"entry_order": (1, MAX_ENTRY_ORDER), "junction_order": (0, int(MAX_ORDER))}
+    syn = section("design", "synthesis")
+    out = {}
+    for name in ("entry_order", "junction_order"):
+        k = syn.key(name)
+        assert k.low is not None and k.high is not None  # both ends are described
+        out[name] = (int(k.low.at({})[0]), int(k.high.at({})[0]))
+    return out
+
+
+#: Relative width to which a range's end is found where another key's limit binds it. [-]
+END_RTOL = 1e-10
 
 
 def ranges(g: Geneva) -> dict[str, dict[str, Any]]:
-    """The valid range of each control given the other values of a valid design (the
-    constraints of :class:`~genevakit.design.GenevaDesign` and the synthesis): ``min``,
+    """The valid range of each control given the other values of a valid design: ``min``,
     ``max`` (None: unbounded) and whether each end is included.
+
+    The ends are the key's own limits as :mod:`genevakit.design_keys` describes them (the
+    validation's named constants, and its dependent limits evaluated for this design). Where
+    such an end is not valid with the other inputs as they are (another key's limit binds
+    first: a small centre distance merges the slots when the crank radius follows it), the
+    end is where the validation itself starts refusing, found by bisection between the
+    design's value and the described limit to :data:`END_RTOL` (and reported as included:
+    the last value found valid). The number of slots is an integer: the counts next to the
+    design's are tried one by one, down and up, until the validation refuses one.
 
     Parameters
     ----------
@@ -204,83 +224,78 @@ def ranges(g: Geneva) -> dict[str, dict[str, Any]]:
         Control key -> ``min``, ``max``, ``min_inclusive``, ``max_inclusive``, in the key's
         design-file unit (mm, deg, rpm; slots and orders as integers).
     """
-    orders = order_limits()
-    d = g.file_design
-    given = g.to_dict()
-    s = math.sin(math.pi / d.slots)
-    a, b = d.center_distance_mm, float(d.crank_radius_mm)
-    r, e = d.pin_radius_mm, d.clearance_mm
-    w = r + 0.5 * e
-    if "crank_radius_mm" in given:
-        a_min = max(b, b + w / s)
-    else:  # b follows a: (a - a s) s > w
-        a_min = w / (s * (1.0 - s))
-
-    def rng(lo: float | None, hi: float | None, lo_in: bool = False,
-            hi_in: bool = False) -> dict[str, Any]:
-        return {"min": lo, "max": hi, "min_inclusive": lo_in, "max_inclusive": hi_in}
-
-    def tight(lows: list[tuple[float, bool]], highs: list[tuple[float, bool]]) -> dict[str, Any]:
-        """The binding one of several lower and upper bounds (value, inclusive)."""
-        lo = max(lows, key=lambda t: (t[0], not t[1]))
-        hi = min(highs, key=lambda t: (t[0], t[1]))
-        return rng(lo[0], hi[0], lo[1], hi[1])
-
-    from ..design import (
-        MAX_CENTER_DISTANCE_MM,
-        MAX_CLEARANCE_FRACTION,
-        MAX_CRANK_SPEED_RPM,
-        MAX_PIN_SPEED_M_S,
-        MIN_CENTER_DISTANCE_MM,
-        MIN_CRANK_SPEED_RPM,
-        MIN_PIN_RADIUS_FRACTION,
-    )
-    from ..units import RAD_S_PER_RPM
-
-    # the pin's speed b omega1 <= MAX_PIN_SPEED_M_S, in mm and rpm
-    b_max_speed = MAX_PIN_SPEED_M_S * 1e3 / (d.crank_speed_rpm * RAD_S_PER_RPM)
-    n_max_speed = MAX_PIN_SPEED_M_S * 1e3 / (b * RAD_S_PER_RPM)
-    a_highs = [(MAX_CENTER_DISTANCE_MM, True), (r / MIN_PIN_RADIUS_FRACTION, True)]
-    if "crank_radius_mm" not in given:
-        a_highs.append((b_max_speed / s, True))  # b = a sin(pi/z) follows a
-    return {
-        "slots": _slots_range(g),
-        "center_distance_mm": tight([(a_min, False), (MIN_CENTER_DISTANCE_MM, True)], a_highs),
-        "pin_radius_mm": tight([(MIN_PIN_RADIUS_FRACTION * a, True),
-                                (e / MAX_CLEARANCE_FRACTION, True)],
-                               [((a - b) * s - 0.5 * e, False)]),
-        "clearance_mm": tight([(0.0, True)], [(2.0 * ((a - b) * s - r), False),
-                                              (MAX_CLEARANCE_FRACTION * r, True)]),
-        "junction_angle_deg": rng(0.0, float(d.alpha0_deg), True),
-        "crank_speed_rpm": tight([(MIN_CRANK_SPEED_RPM, True)],
-                                 [(MAX_CRANK_SPEED_RPM, True), (n_max_speed, True)]),
-        "crank_radius_mm": tight([(0.0, False)], [(a - w / s, False), (b_max_speed, True)]),
-        "alpha0_deg": rng(d.junction_angle_deg, 90.0),
-        "beta0_deg": rng(0.0, 90.0),
-        "synthesis.entry_order": rng(*orders["entry_order"], True, True),
-        "synthesis.junction_order": rng(*orders["junction_order"], True, True),
-    }
-
-
-def _slots_range(g: Geneva) -> dict[str, Any]:
-    """The smallest and largest number of slots the validation admits with the other inputs
-    as given (the defaults b, alpha0, beta0 following z): every count tried, since the
-    constraints (slots merging at the bottom, the junction inside alpha0, the pin's speed)
-    depend on z through sin(pi/z)."""
-    from ..design import MAX_SLOTS, GenevaDesign
+    from ..design_keys import section
     from ..errors import DesignError
 
     d = g.file_design
-    keys = {k: v for k, v in d.input_dict().items() if k not in d.defaulted_fields}
-    valid = []
-    for z in range(3, MAX_SLOTS + 1):
+    table = d.input_dict()
+    top = section("design", "")
+
+    def valid(key: str, value: float) -> bool:
+        """Whether the design with ``key`` set to ``value`` passes the validation (the
+        other inputs as given; defaults such as b = a sin(pi/z) follow)."""
         try:
-            GenevaDesign(**{**keys, "slots": z})
+            d.replace(**{key: value})
         except DesignError:
+            return False
+        return True
+
+    def end(key: str, current: float, limit: tuple[float, bool] | None,
+            sign: int) -> tuple[float | None, bool]:
+        """The end of ``key``'s range on the ``sign`` side (-1 low, +1 high)."""
+        if limit is None:
+            return None, False
+        lim, closed = limit
+        probe = lim if closed else float(np.nextafter(lim, current))
+        if probe == current or valid(key, probe):
+            return lim, closed  # the described limit binds
+        ok, bad = current, probe  # ok valid, bad refused: bisect
+        while abs(bad - ok) > END_RTOL * max(abs(ok), abs(bad), 1e-300):
+            mid = 0.5 * (ok + bad)
+            if mid in (ok, bad):
+                break
+            if valid(key, mid):
+                ok = mid
+            else:
+                bad = mid
+        return ok, True
+
+    out: dict[str, dict[str, Any]] = {}
+    for c in CONTROLS:
+        if c.key.startswith("synthesis."):
             continue
-        valid.append(z)
-    lo, hi = (valid[0], valid[-1]) if valid else (d.slots, d.slots)
-    return {"min": lo, "max": hi, "min_inclusive": True, "max_inclusive": True}
+        k = top.key(c.key)
+        lows = k.low.at(table, d) if k.low is not None else None
+        highs = k.high.at(table, d) if k.high is not None else None
+        if c.kind == "int":
+            out[c.key] = _integer_range(c.key, d.slots, lows, highs, valid)
+            continue
+        current = float(table[c.key])
+        lo, lo_in = end(c.key, current, lows, -1)
+        hi, hi_in = end(c.key, current, highs, 1)
+        out[c.key] = {"min": lo, "max": hi, "min_inclusive": lo_in, "max_inclusive": hi_in}
+    for name, (lo_i, hi_i) in order_limits().items():
+        out[f"synthesis.{name}"] = {"min": lo_i, "max": hi_i, "min_inclusive": True,
+                                    "max_inclusive": True}
+    return out
+
+
+def _integer_range(key: str, current: int, low: tuple[float, bool] | None,
+                   high: tuple[float, bool] | None,
+                   valid: Any) -> dict[str, Any]:
+    """The integer values of ``key`` around ``current`` that the validation admits with the
+    other inputs as given: each value tried from ``current`` down and up until the first
+    refused one, within the described limits (the constraints of the slots, e.g. merging at
+    the bottom or the pin's speed with b following z, depend on it through sin(pi/z))."""
+    lo = math.ceil(low[0] if low[1] else low[0] + 0.5) if low is not None else current
+    hi = math.floor(high[0] if high[1] else high[0] - 0.5) if high is not None else current
+    first = current
+    while first - 1 >= lo and valid(key, first - 1):
+        first -= 1
+    last = current
+    while last + 1 <= hi and valid(key, last + 1):
+        last += 1
+    return {"min": first, "max": last, "min_inclusive": True, "max_inclusive": True}
 
 
 def slider_bounds(g: Geneva) -> dict[str, tuple[float, float]]:

@@ -14,6 +14,7 @@ from __future__ import annotations
 import hashlib
 import json
 import tempfile
+import time
 from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
@@ -91,7 +92,7 @@ def animation(g: Geneva, key: str) -> dict[str, Any]:
     return out
 
 
-def answer(g: Geneva, key: str) -> dict[str, Any]:
+def answer(g: Geneva, key: str, ranges: bool = True) -> dict[str, Any]:
     """The ``/api/evaluate`` answer of a design (``key``: its JSON, see
     :meth:`genevakit.web.app.Designer.design`): kinematics, decimated figures with their
     content keys, the animation and the valid ranges of the controls.
@@ -102,18 +103,27 @@ def answer(g: Geneva, key: str) -> dict[str, Any]:
         The design.
     key : str
         The design's cache key: its design-file mapping as sorted JSON.
+    ranges : bool, optional
+        Include the valid ranges (default True). The server's evaluate task leaves them out:
+        the server finds them itself (validation only) while the worker computes the rest.
 
     Returns
     -------
     dict
         ``kin`` (:func:`genevakit.report.build.kinematics` with ``figures``,
-        ``figure_keys`` and ``animation``) and ``ranges`` (:func:`genevakit.web.state.ranges`).
+        ``figure_keys`` and ``animation``), ``ranges`` (:func:`genevakit.web.state.ranges`;
+        if asked for) and ``compute_ms``, the time this took [ms].
     """
+    t0 = time.perf_counter()
     kin = build.kinematics(g, animation=False)
     kin["figures"] = {k: decimate.figure(f) for k, f in kin["figures"].items()}
     kin["figure_keys"] = {k: content_key(f) for k, f in kin["figures"].items()}
     kin["animation"] = animation(g, key)
-    return {"kin": kin, "ranges": state.ranges(g)}
+    out: dict[str, Any] = {"kin": kin}
+    if ranges:
+        out["ranges"] = state.ranges(g)
+    out["compute_ms"] = round(1e3 * (time.perf_counter() - t0), 1)
+    return out
 
 
 def dxf_files(g: Geneva) -> dict[str, bytes]:
@@ -169,7 +179,8 @@ def run(name: str, g: Geneva, key: str, args: Mapping[str, Any], progress: Progr
     Parameters
     ----------
     name : str
-        The task: ``"evaluate"``, ``"dynamics"``, ``"cad"``, ``"report"`` or ``"dxf"``.
+        The task: ``"evaluate"`` (the answer without the ranges), ``"dynamics"``,
+        ``"cad"``, ``"report"`` or ``"dxf"``.
     g : Geneva
         The design.
     key : str
@@ -191,7 +202,7 @@ def run(name: str, g: Geneva, key: str, args: Mapping[str, Any], progress: Progr
         If ``name`` is not a task.
     """
     if name == "evaluate":
-        return answer(g, key)
+        return answer(g, key, ranges=False)
     if name == "dynamics":
         return build.dynamics_data(g, progress)
     if name == "cad":
@@ -212,5 +223,5 @@ def warm_up() -> None:
     imported and its compiled kernels loaded before its first request (about 0.4 s once,
     instead of in the first answer)."""
     g = Geneva(**state.DEFAULT_DESIGN)
-    answer(g, json.dumps(g.to_dict(), sort_keys=True))
+    answer(g, json.dumps(g.to_dict(), sort_keys=True), ranges=False)
     from ..cad import dxf_export  # noqa: F401  (the drawings' modules, for the CAD tasks)

@@ -6,6 +6,22 @@
            updates: 0, errors: 0, timings: [], query: "", geom: {key: "", wheel_path: ""},
            figs: {}};
   window.gk = S;  // for the browser tests and the benchmark
+  // plotly.js loads asynchronously (index.html): the figures wait for it, nothing else does
+  var plotlyReady = new Promise(function (resolve, reject) {
+    if (window.Plotly) { resolve(); return; }
+    var tag = document.getElementById("plotly-js");
+    tag.addEventListener("load", function () { resolve(); });
+    tag.addEventListener("error", function () { reject(new Error("plotly.js did not load")); });
+  }).then(function () { S.plotlyAt = performance.now(); });
+  // A design the page has shown is shown again from here, without asking the server (its
+  // answer does not change: the server computes a design once). Query -> the whole answer.
+  var ANSWERS = 64;
+  S.answers = new Map();
+  // Once a design has been shown for this long without a change, the page asks the server to
+  // build its CAD in the background (only when no other job runs), so that "Build CAD" finds
+  // it done or under way. The drawings and their verdict are shown only on the click. [ms]
+  var SPECULATE_MS = 1000;
+  S.speculated = {};  // query -> true: asked for already
   // this server run's token (genevakit/web/guard.py): every API request carries it, in the
   // X-Geneva-Token header, or as the token parameter of a download link (no header there)
   var TOKEN = (document.querySelector("meta[name=geneva-token]") || {}).content || "";
@@ -91,6 +107,7 @@
 
   function changed(key, value) {
     S.values[key] = value;
+    clearTimeout(S.specTimer);
     S.t0 = performance.now();
     if (S.anim) { S.anim.hold(true); }  // no animation frames while the page updates
     markStale();
@@ -124,24 +141,45 @@
     // the server leaves the wheel drawing out when it is the geometry the page has
     // (and each figure it draws already: the page keeps it, nothing to redraw)
     var have = Object.keys(S.figs).map(function (n) { return S.figs[n].key; }).join(" ");
-    api("/api/evaluate?" + q, {headers: {"X-Geneva-Geometry": S.geom.key,
-                                         "X-Geneva-Figures": have}}).then(answer)
-    .then(function (res) {
+    var known = S.answers.get(q);
+    var asked = known ? Promise.resolve({ok: true, j: known, known: true})
+      : api("/api/evaluate?" + q, {headers: {"X-Geneva-Geometry": S.geom.key,
+                                             "X-Geneva-Figures": have}}).then(answer);
+    asked.then(function (res) {
       tf = performance.now();
       S.fetchMs = tf - t0;  // change -> response parsed (server, network, JSON)
       if (!res.ok) { return showError(res.j.error || "request failed"); }
-      return render(res.j);
+      return render(res.j, res.known).then(function () {
+        keep(q, res.j);
+        if (q === S.query) { S.specTimer = setTimeout(function () { speculate(q); }, SPECULATE_MS); }
+      });
     }).catch(function (e) {
       showError("no answer from the server (" + e + ")");
     }).then(function () {
       var now = performance.now(), dt = now - t0;
       S.timings.push(dt);
       S.parts = S.parts || [];
-      S.parts.push({total: dt, fetch: S.fetchMs, render: now - tf, server: S.serverMs});
+      var part = {total: dt, fetch: S.fetchMs, render: now - tf, server: S.serverMs,
+                  tables: S.tablesMs, anim: S.animMs, plots: S.plotsMs, drawn: S.plotsDrawn};
+      S.parts.push(part);
+      requestAnimationFrame(function () { part.frame = performance.now() - t0; });
       $("status").textContent = "updated in " + dt.toFixed(0) + " ms";
       S.busy = false;
       if (S.pending) { S.pending = false; evaluate(); } else if (S.anim) { S.anim.hold(false); }
     });
+  }
+
+  function keep(q, j) {  // j complete now: render filled in what the server left out
+    S.answers.delete(q);
+    S.answers.set(q, j);
+    while (S.answers.size > ANSWERS) { S.answers.delete(S.answers.keys().next().value); }
+  }
+
+  function speculate(q) {  // the CAD job of the design shown, in the background (see above)
+    if (q !== query() || S.speculated[q] || S.jobs.cad) { return; }
+    S.speculated[q] = true;
+    api("/api/jobs/cad?" + q, {method: "POST", headers: {"X-Geneva-Speculative": "1"}})
+      .catch(function () { return null; });
   }
 
   function showError(msg) {
@@ -193,7 +231,7 @@
   function react(id, fig) {  // the div gets the figure's height (responsive width only)
     var el = $(id);
     if (fig.layout.height) { el.style.height = fig.layout.height + "px"; }
-    return Plotly.react(el, fig.data, fig.layout, CFG);
+    return plotlyReady.then(function () { return Plotly.react(el, fig.data, fig.layout, CFG); });
   }
 
   function resCell(passed) {
@@ -253,8 +291,8 @@
     return h;
   }
 
-  function render(j) {
-    var kin = j.kin;
+  function render(j, known) {
+    var kin = j.kin, tr = performance.now();
     $("error").hidden = true;
     ["fig-motion", "fig-slot", "checks", "anim"].forEach(function (id) {
       $(id).classList.remove("stale");
@@ -264,6 +302,7 @@
     $("checks").innerHTML = checksTable(kin.checks);
     $("summary").innerHTML = summary(kin);
     renderHints(j.ranges);
+    S.tablesMs = performance.now() - tr;
     var a = kin.animation, ae = $("anim-error");
     ae.hidden = !(a && a.error);
     ae.textContent = a && a.error ? "no drawing of this design: " + a.error : "";
@@ -276,22 +315,33 @@
       }
       var cad = $("cad-section");
       if (cad.dataset.query === S.query && S.cadAnimation) { a = S.cadAnimation; }
-      if (S.anim) { S.anim.update(a); } else { S.anim = new window.GenevaAnimation($("anim"), a); }
+      if (S.anim) {
+        S.anim.update(a);
+      } else {  // held until the page is drawn (its frames would slow the first figures)
+        S.anim = new window.GenevaAnimation($("anim"), a);
+        S.anim.hold(true);
+      }
     }
     S.kin = kin;
-    var draws = [];
+    var draws = [], tp = performance.now();
+    S.animMs = tp - tr - S.tablesMs;
     ["motion", "slot"].forEach(function (n) {
       var key = kin.figure_keys[n], fig = kin.figures[n];
-      if (fig === undefined && S.figs[n] && S.figs[n].key === key) {
-        kin.figures[n] = S.figs[n].fig;  // the same figure: drawn already
+      if (S.figs[n] && S.figs[n].key === key) {  // the same figure: drawn already
+        if (fig === undefined) { kin.figures[n] = S.figs[n].fig; }
         return;
       }
       S.figs[n] = {key: key, fig: fig};
       draws.push(react("fig-" + n, fig));
     });
     return Promise.all(draws).then(function () {
+      S.plotsMs = performance.now() - tp;
+      S.plotsDrawn = draws.length;
       S.updates += 1;
-      S.serverMs = j.server_ms;
+      S.serverMs = known ? 0 : j.server_ms;
+      if (S.updates === 1) {  // since the navigation's start, for the benchmark
+        S.firstRender = {total: performance.now(), answer: tr, plotly: S.plotlyAt};
+      }
       document.body.dataset.updates = S.updates;
     });
   }
@@ -325,7 +375,7 @@
       if (!res.ok) { delete S.jobs[task]; showError(j.error); return; }
       $("job-progress").value = j.progress || 0;
       $("job-message").textContent = task + ": " + (j.message || "");
-      if (j.status === "running") { setTimeout(function () { poll(id, task, q, done); }, 200); return; }
+      if (j.status === "running") { setTimeout(function () { poll(id, task, q, done); }, 100); return; }
       delete S.jobs[task];
       if (j.status !== "done") {
         $("job-message").textContent = task + ": " + j.error;
@@ -380,7 +430,8 @@
       "</tbody></table>";
     if (q === query() && S.anim) { S.cadAnimation = r.animation; S.anim.update(r.animation); }
     setVerdict("drawing", r.verdict, q);
-    document.body.dataset.cad = "1";
+    S.cadShownAt = performance.now();
+    document.body.dataset.cad = Number(document.body.dataset.cad || 0) + 1;
   }
 
   function init() {
