@@ -8,6 +8,7 @@ from pathlib import Path
 import pytest
 
 from genevakit.cli import main
+from ttytools import last_line, run_with_tty_stderr
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = ROOT / "examples" / "paper_packinghouse.toml"
@@ -86,32 +87,6 @@ def test_cad_step_without_kernel(tmp_path: Path, capsys: pytest.CaptureFixture[s
     assert "cadquery-ocp" in capsys.readouterr().err
 
 
-def _run_with_tty_stderr(cmd: list[str]) -> tuple[int, str, str]:
-    """Run ``cmd`` with stderr on a pseudo-terminal (the pty module) and stdout on a pipe;
-    returns the exit code, stdout and what the terminal received."""
-    import os
-    import pty
-    import subprocess
-    import sys
-
-    master, slave = pty.openpty()
-    env = {**os.environ, "MPLBACKEND": "Agg", "COLUMNS": "100"}
-    proc = subprocess.Popen([sys.executable, "-m", "genevakit.cli", *cmd], stdout=subprocess.PIPE,
-                            stderr=slave, env=env)
-    os.close(slave)
-    received = b""
-    while True:
-        try:
-            chunk = os.read(master, 65536)
-        except OSError:  # EIO: the child closed its end
-            break
-        if not chunk:
-            break
-        received += chunk
-    os.close(master)
-    out = proc.stdout.read().decode() if proc.stdout else ""
-    return proc.wait(timeout=120), out, received.decode()
-
 
 def test_cad_progress_on_a_terminal_only(tmp_path: Path) -> None:
     import os
@@ -120,14 +95,14 @@ def test_cad_progress_on_a_terminal_only(tmp_path: Path) -> None:
 
     f = design_file(tmp_path)
     args = ["cad", str(f), "--frames", "3", "--stl", "--out"]
-    rc, out, tty = _run_with_tty_stderr([*args, str(tmp_path / "a")])
+    rc, out, tty = run_with_tty_stderr([*args, str(tmp_path / "a")])
     assert rc == 0, out + tty
     # every phase named on the terminal, in the order it ran
     names = ["outline", "checks", "locking play", "DXF", "SVG", "GIF", "STL", "checks.json"]
     at = [tty.find(f", {n}]") for n in names]
     assert -1 not in at and at == sorted(at), tty
     # the final line stays: all 8 phases done, a full bar
-    last = [line for line in tty.replace("\n", "\r").split("\r") if line.strip()][-1]
+    last = last_line(tty)
     assert "100%" in last and "8/8" in last and ", done]" in last, last
     # piped: nothing at all on stderr
     piped = subprocess.run([sys.executable, "-m", "genevakit.cli", *args, str(tmp_path / "b")],

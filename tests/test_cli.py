@@ -12,6 +12,7 @@ from genevakit.cli import COMMANDS, main
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = str(ROOT / "examples" / "paper_packinghouse.toml")
+OPTIMAL = str(ROOT / "examples" / "paper_optimal.toml")
 
 
 def test_version(capsys: pytest.CaptureFixture[str]) -> None:
@@ -56,6 +57,32 @@ def test_design_writes_outputs(tmp_path: Path, capsys: pytest.CaptureFixture[str
             slope = np.gradient(motion[f"{kind}_wheel_{a}"], motion["time_s"])
             col = motion[f"{kind}_wheel_{b}"]
             assert np.max(np.abs(slope - col)) < 2e-2 * col.abs().max(), (kind, b)
+
+
+def test_design_progress_on_a_terminal_only(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+                                            capsys: pytest.CaptureFixture[str]) -> None:
+    import io
+    import sys
+
+    from genevakit.commands import design
+
+    class Terminal(io.StringIO):
+        def isatty(self) -> bool:
+            return True
+
+    assert main(["design", OPTIMAL, "--out", str(tmp_path / "a")]) == 0
+    assert capsys.readouterr().err == ""  # not a terminal: no bar
+    term = Terminal()
+    monkeypatch.setattr(design, "PROGRESS_DELAY_S", 0.0)  # shown from the start
+    monkeypatch.setattr(sys, "stderr", term)
+    assert main(["design", OPTIMAL, "--out", str(tmp_path / "b")]) == 0
+    shown = term.getvalue()
+    names = ["summary.json", "contour CSV", "motion.csv", "motion.png", "contour PNG",
+             "optimal PNG"]
+    at = [shown.find(f", {n}]") for n in names]
+    assert -1 not in at and at == sorted(at), shown
+    last = [x for x in shown.replace("\n", "\r").split("\r") if x.strip()][-1]
+    assert "6/6" in last and ", done]" in last
 
 
 def test_failing_design_exits_1(tmp_path: Path) -> None:

@@ -12,6 +12,9 @@ from typing import Any
 
 #: Bounds of --samples: contour points from mouth to slot bottom (1e5 takes a few seconds).
 MIN_SAMPLES, MAX_SAMPLES = 16, 100_000
+#: Seconds of writing before the progress bar shows (on a terminal): the files alone take a
+#: fraction of a second, the plots a few seconds. [s]
+PROGRESS_DELAY_S = 1.0
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -77,21 +80,30 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _write(g: Any, summary: Any, optimal: Any, out: Any, args: argparse.Namespace) -> None:
-    import sys
+    from ..progress import Progress
 
+    phases = ["summary.json", "contour CSV", "motion.csv"]
+    if not args.no_plots:
+        phases += ["motion.png", "contour PNG"] + ([] if optimal is None else ["optimal PNG"])
+    with Progress("genevakit design", phases=phases, delay=PROGRESS_DELAY_S) as bar:
+        _write_files(g, summary, optimal, out, args, bar)
+
+
+def _write_files(g: Any, summary: Any, optimal: Any, out: Any, args: argparse.Namespace,
+                 bar: Any) -> None:
     from ..geneva import KINDS
     from ..io import save_figure, write_csv, write_json
     from .columns import in_degrees
 
-    if args.samples > 20_000 and sys.stderr.isatty():  # a few seconds of writing: say so
-        print(f"genevakit design: writing {args.samples}-point contours ...", file=sys.stderr,
-              flush=True)
+    bar.phase("summary.json")
     data = summary.to_dict()
     if optimal is not None:
         data["optimal"] = optimal.to_dict()
     write_json(out / "summary.json", data)
+    bar.phase("contour CSV")
     for kind in KINDS:
         write_csv(out / f"contour_{kind}.csv", g.contours(kind, args.samples).to_columns_mm())
+    bar.phase("motion.csv")
     state = {p.kind: p.sample(2001) for p in (summary.classic, summary.combined)}
     cols = {"crank_angle_deg": state["classic"].to_dict()["crank_angle_deg"],
             "time_s": state["classic"].time}
@@ -103,8 +115,10 @@ def _write(g: Any, summary: Any, optimal: Any, out: Any, args: argparse.Namespac
     if not args.no_plots:
         from ..plotting import contour_figure, motion_figure
 
+        bar.phase("motion.png")
         save_figure(motion_figure([summary.classic, summary.combined], name=g.path.stem,
                                   law=g.law_name), out / "motion.png", dpi=120)
+        bar.phase("contour PNG")
         for kind in KINDS:
             save_figure(contour_figure(g.program(kind), contours=g.contours(kind, args.samples),
                                        name=g.path.stem, law=g.law_name),
@@ -112,4 +126,5 @@ def _write(g: Any, summary: Any, optimal: Any, out: Any, args: argparse.Namespac
         if optimal is not None:
             from .optimal_output import save_optimal_figures
 
+            bar.phase("optimal PNG")
             save_optimal_figures(optimal, out, g.path.stem)
