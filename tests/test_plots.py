@@ -321,3 +321,26 @@ def test_sizing_torque_tells_the_models_apart_by_colour(saved):
         assert to_rgba(dyn.get_color()) != to_rgba(kin.get_color())
     assert to_rgba(lines["combined, dynamic"].get_color()) != to_rgba(
         lines["classic, dynamic"].get_color())
+
+
+def test_a_large_heat_map_drops_its_cell_numbers_but_keeps_its_colour_bar():
+    """Beyond MAX_CELL_NUMBERS cells the numbers would not fit at 8 pt: none are written."""
+    import pandas as pd
+
+    from genevakit.study.plots import MAX_CELL_NUMBERS, sweep_heatmaps
+    from genevakit.study.spec import StudySpec
+
+    e = np.linspace(0.01, 0.2, 12)
+    ap = np.linspace(4.0, 20.0, 12)
+    assert e.size * ap.size > MAX_CELL_NUMBERS
+    grid = np.array([(x, y) for x in e for y in ap])
+    df = pd.DataFrame({"clearance_mm": grid[:, 0], "junction_angle_deg": grid[:, 1],
+                       "combined_eps_a_deg_s2": 1000 * grid[:, 0] + grid[:, 1]})
+    spec = StudySpec(kind="sweep", base={}, kinds=("combined",),
+                     grid=(("clearance_mm", tuple(e)), ("junction_angle_deg", tuple(ap))))
+    fig = sweep_heatmaps(spec, df)
+    FigureCanvasAgg(fig).draw()
+    ax = next(ax for ax in fig.axes if ax.images)
+    assert not ax.texts
+    bar = next(ax for ax in fig.axes if hasattr(ax, "_colorbar"))
+    assert UNIT.search(bar.get_ylabel()).group(1) == "deg/s²"
