@@ -1,5 +1,5 @@
-"""CSV writing: ``genevakit.io.write_csv`` (pandas ``DataFrame.to_csv``) against the per-row
-writer it replaced, on the commands' big files.
+"""CSV writing: ``genevakit.io.write_csv`` (pandas ``DataFrame.to_csv``) against a per-row
+writer (a ``%`` format per value, a line per row), on the commands' big files.
 
 Run: ``make bench`` (all benchmarks) or ``.venv/bin/python benchmarks/bench_csv.py``.
 The files: a contour CSV at the largest ``design --samples`` (100 000 points x 9 columns,
@@ -28,7 +28,7 @@ EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "paper_packinghouse
 
 
 def per_row_csv(path: Path, columns: Mapping[str, Any], fmt: str = "%.10g") -> Path:
-    """The per-row writer ``write_csv`` replaced: a ``%`` format per value, a line per row."""
+    """The baseline: a ``%`` format per value, the values joined into a line per row."""
     names = list(columns)
     cols = [np.asarray(columns[n]) for n in names]
 

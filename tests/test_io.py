@@ -54,7 +54,7 @@ def test_csv_read_back_by_pandas_and_csv(tmp_path: Path) -> None:
     with open(p, newline="") as fh:
         rows = list(csv.reader(fh))
     assert rows[2] == ["nan", "-1", "a, with comma", "False"] and len(rows) == 5
-    assert b"\r\n" not in p.read_bytes()  # \n line ends, as before
+    assert b"\r\n" not in p.read_bytes()  # \n line ends
 
 
 def test_output_dir_is_a_file(tmp_path: Path) -> None:
