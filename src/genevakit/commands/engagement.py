@@ -72,8 +72,8 @@ def run(args: argparse.Namespace) -> int:
 
     output_dir_arg(args.out)
     g = Geneva.from_file(args.file)
-    study = engagement_study(g, args.clearances, margin=args.margin,
-                             progress=Progress("engagement study"))
+    with Progress("engagement study") as bar:  # its line ended if interrupted
+        study = engagement_study(g, args.clearances, margin=args.margin, progress=bar)
     text = study.markdown()
     print(text)
     stem = Path(args.file).stem

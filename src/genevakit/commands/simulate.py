@@ -188,10 +188,10 @@ def run_one(g: Any, kind: str, law: str | None, label: str = "") -> tuple[Any, l
     from ..errors import GenevaWarning
     from ..progress import Progress
 
-    with warnings.catch_warnings(record=True) as caught:
+    with warnings.catch_warnings(record=True) as caught, \
+            Progress(f"simulate {label or kind}") as bar:  # its line ended if interrupted
         warnings.simplefilter("always", GenevaWarning)
-        res = g.simulate(kind, law if kind == "combined" else None,
-                         progress=Progress(f"simulate {label or kind}"))
+        res = g.simulate(kind, law if kind == "combined" else None, progress=bar)
     msgs = [str(w.message) for w in caught if issubclass(w.category, GenevaWarning)]
     return res, msgs
 
