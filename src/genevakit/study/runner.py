@@ -236,13 +236,12 @@ def run_study(spec_or_path: StudySpec | Mapping[str, Any] | str | os.PathLike[st
         for note in store.discarded if progress else ():
             print(f"genevakit study: note: an unreadable chunk is computed again: {note}",
                   file=sys.stderr)
-        bar = Progress(f"study ({spec.kind})", total, unit="eval",
-                       done=min(store.reused, total), show=progress)
-        batch = Batch(spec, store, executor, bar, chunk_size or spec.chunk_size, on_chunk)
-        frame, analysis = kind_module.run(spec, batch)
+        with Progress(f"study ({spec.kind})", total, unit="eval",
+                      done=min(store.reused, total), show=progress) as bar:  # ended if stopped
+            batch = Batch(spec, store, executor, bar, chunk_size or spec.chunk_size, on_chunk)
+            frame, analysis = kind_module.run(spec, batch)
         n_workers = executor.n_workers
         overhead = executor.overhead()
-    bar.close()
     wall = time.perf_counter() - t0
     stats = {"mode": executor.mode, "workers": n_workers, "computed": batch.computed,
              "reused": len(frame) - batch.computed, "chunks": batch.chunks,
