@@ -223,6 +223,32 @@ def test_progress_bar_rate_and_eta() -> None:
     assert quiet.getvalue() == "" and bar.done == 10
 
 
+def test_cli_progress_counts_on_a_terminal_only(tmp_path: Path,
+                                                monkeypatch: pytest.MonkeyPatch,
+                                                capsys: pytest.CaptureFixture[str]) -> None:
+    import io
+
+    from genevakit import progress
+
+    class Terminal(io.StringIO):
+        def isatty(self) -> bool:
+            return True
+
+    f = tmp_path / "s.toml"
+    f.write_text(f'design = "{PAPER.as_posix()}"\n[study]\nkind = "sweep"\n'
+                 'kinds = ["combined"]\ncompute = ["kinematics"]\nchunk_size = 2\n'
+                 '[study.grid]\njunction_angle_deg = { linspace = [8.0, 16.0, 6] }\n')
+    assert main(["study", str(f), "--out", str(tmp_path / "a"), "--no-plots"]) == 0
+    assert capsys.readouterr().err == ""  # not a terminal: no bar
+    term = Terminal()
+    monkeypatch.setattr(progress, "DELAY_S", 0.0)  # shown from the first evaluation
+    monkeypatch.setattr(sys, "stderr", term)
+    assert main(["study", str(f), "--out", str(tmp_path / "b"), "--no-plots"]) == 0
+    last = [x for x in term.getvalue().replace("\n", "\r").split("\r") if x.strip()][-1]
+    assert last.startswith("study (sweep): 100%|") and "6/6" in last and "eval/s]" in last
+    assert term.getvalue().endswith("\n")
+
+
 # --------------------------------------------------------------------------- execution
 
 @pytest.fixture(scope="module")
