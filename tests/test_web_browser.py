@@ -9,23 +9,31 @@ sqrt(rho_e^2 + (r + e/2)^2). The bad-value message must be the CLI's, read from 
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
 import pytest
 
+from genevakit import Geneva
 from genevakit.cli import main
 from webtools import browser_context, running_server, screenshot
 
 EXAMPLE = Path(__file__).resolve().parent.parent / "examples" / "paper_packinghouse.toml"
 
 
+#: The app behind the ``server`` fixture (its worker pool's counts).
+APPS: list[Any] = []
+
+
 @pytest.fixture(scope="module")
 def server() -> Iterator[str]:
     from genevakit.web.app import create_app
 
-    with running_server(create_app(str(EXAMPLE))) as url:
+    app = create_app(str(EXAMPLE))
+    APPS.append(app)
+    with running_server(app) as url:
         yield url
 
 
@@ -271,3 +279,62 @@ def _audit_dxf_download(page: Any, tmp_path: Path) -> None:
     assert rho_e - w < half < rho_e + w  # the rim runs through the mouth corners
     ref = write_wheel_dxf(build_model(d), tmp_path / "reference_wheel.dxf")
     assert entity_counts(path) == entity_counts(ref)
+
+
+def test_hints_are_the_validation_s_ends(page: Any, server: str) -> None:
+    """The slots' and the clearance's hints as the page shows them: the validation accepts
+    each end and refuses one step beyond (the slots merge at 55 on the example, the
+    clearance may not pass r/2)."""
+    from genevakit.errors import DesignError
+
+    _open(page, server + "/")
+    slots = page.locator("#ctl-slots .hint").inner_text()
+    clearance = page.locator("#ctl-clearance_mm .hint").inner_text()
+    m = re.fullmatch(r"valid: \[(\d+), (\d+)\]", slots)
+    assert m, slots
+    assert clearance == "valid: [0, 6] mm"
+    base = Geneva.from_file(EXAMPLE)
+    lo, hi = int(m.group(1)), int(m.group(2))
+    for ok in ({"slots": lo}, {"slots": hi}, {"clearance_mm": 0.0}, {"clearance_mm": 6.0}):
+        base.replace(**ok)  # accepted
+    for bad in ({"slots": lo - 1}, {"slots": hi + 1}, {"clearance_mm": -1e-9},
+                {"clearance_mm": 6.0 + 1e-9}):
+        with pytest.raises(DesignError):
+            base.replace(**bad)
+
+
+def test_a_design_seen_before_is_shown_without_asking(page: Any, server: str) -> None:
+    """Back to a design the page has shown: no request, and what it shows is that design's
+    (the flank at r + e/2, the far-flank gap e/2)."""
+    _open(page, server + "/")
+    before = _set(page, "clearance_mm", "0.3")
+    _wait_update(page, before)
+    asked: list[str] = []
+    page.on("request", lambda r: asked.append(r.url) if "/api/evaluate" in r.url else None)
+    before = _set(page, "clearance_mm", "0.1")
+    _wait_update(page, before)
+    assert asked == []
+    flank_end = "document.getElementById('fig-slot').data[0].y.slice(-1)[0]"
+    assert page.evaluate(flank_end) == pytest.approx(12.05, abs=1e-6)
+    assert _check_value(page, "far_flank_clearance") == pytest.approx(0.05, rel=1e-4)
+
+
+def test_build_cad_finds_the_work_done_ahead(page: Any, server: str) -> None:
+    """A design shown for a moment has its CAD built in the background; the click then
+    shows it without building it again, with its drawing checks and the verdict that
+    includes them."""
+    _open(page, server + "/?clearance_mm=0.21")
+    page.wait_for_function("Object.keys(gk.ahead).length >= 1", timeout=120000)
+    stats = APPS[0].state.designer.pool.stats
+    built = stats["started:cad"]
+    n = int(page.evaluate("Number(document.body.dataset.cad || 0)"))
+    page.click("#run-cad")
+    page.wait_for_function(f"Number(document.body.dataset.cad || 0) > {n}", timeout=30000)
+    assert stats["started:cad"] == built  # nothing built again
+    assert page.locator("#cad figure svg").count() == 3
+    assert page.locator("#cad-checks tr").count() >= 5
+    assert page.locator("#cad-section").get_attribute("data-query") == page.evaluate(
+        "location.search.slice(1)")
+    assert _badge(page) == ("PASS", "design PASSES (combined slot, solved law; slot checks, "
+                                    "drawing checks)")
+

@@ -20,8 +20,9 @@
   // Once a design has been shown for this long without a change, the page asks the server to
   // build its CAD in the background (only when no other job runs), so that "Build CAD" finds
   // it done or under way. The drawings and their verdict are shown only on the click. [ms]
-  var SPECULATE_MS = 1000;
+  var SPECULATE_MS = 600;
   S.speculated = {};  // query -> true: asked for already
+  S.ahead = {};  // query -> the CAD result built ahead of the click (the last few)
   // this server run's token (genevakit/web/guard.py): every API request carries it, in the
   // X-Geneva-Token header, or as the token parameter of a download link (no header there)
   var TOKEN = (document.querySelector("meta[name=geneva-token]") || {}).content || "";
@@ -176,10 +177,32 @@
   }
 
   function speculate(q) {  // the CAD job of the design shown, in the background (see above)
-    if (q !== query() || S.speculated[q] || S.jobs.cad) { return; }
+    if (q !== query() || S.speculated[q] || S.jobs.cad || S.ahead[q]) { return; }
     S.speculated[q] = true;
     api("/api/jobs/cad?" + q, {method: "POST", headers: {"X-Geneva-Speculative": "1"}})
-      .catch(function () { return null; });
+      .then(answer).then(function (res) {
+        if (res.ok && res.j.id) { follow(res.j.id, q); }  // else declined: another job runs
+      }, function () { return null; });
+  }
+
+  function follow(id, q) {  // wait quietly for a job started ahead; keep its result
+    api("/api/jobs/" + id).then(answer).then(function (res) {
+      if (!res.ok) { return; }
+      if (res.j.status === "running") { setTimeout(function () { follow(id, q); }, 250); return; }
+      if (res.j.status !== "done") { delete S.speculated[q]; return; }  // superseded
+      S.ahead[q] = res.j.result;
+      var qs = Object.keys(S.ahead);
+      if (qs.length > 4) { delete S.ahead[qs[0]]; }
+    }, function () { return null; });
+  }
+
+  function buildCad() {  // a result built ahead is shown at once; else the job runs
+    var q = query(), r = S.ahead[q];
+    if (!r) { runJob("cad", showCad); return; }
+    $("job").hidden = false;
+    $("job-progress").value = 1;
+    $("job-message").textContent = "cad: done";
+    showCad(r, q);
   }
 
   function showError(msg) {
@@ -447,7 +470,7 @@
         ". The URL holds the design: copy it to share.";
       buildControls(schema);
       $("run-dynamics").addEventListener("click", function () { runJob("dynamics", showDynamics); });
-      $("run-cad").addEventListener("click", function () { runJob("cad", showCad); });
+      $("run-cad").addEventListener("click", buildCad);
       $("run-report").addEventListener("click", function () {
         runJob("report", function (r) {
           $("job-message").innerHTML = "report: <a id=\"dl-report\" href=\"" +
