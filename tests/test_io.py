@@ -74,3 +74,25 @@ def test_written_files_get_the_usual_mode(tmp_path: Path) -> None:
     finally:
         os.umask(mask)
     assert stat.S_IMODE((tmp_path / "m.json").stat().st_mode) == 0o644
+
+
+def test_a_signal_while_the_temporary_file_is_made_leaves_nothing(tmp_path, monkeypatch):
+    """Ctrl-C (or SIGTERM, which the CLI turns into the same) arriving just as the temporary
+    file has been created is raised where the file is removed again: nothing is left."""
+    import os
+    import signal
+
+    from genevakit import io as gio
+
+    made = gio._temporary_file
+
+    def make_then_interrupt(*args):
+        p = made(*args)
+        os.kill(os.getpid(), signal.SIGINT)  # delivered at once unless it is held
+        return p
+
+    monkeypatch.setattr(gio, "_temporary_file", make_then_interrupt)
+    with pytest.raises(KeyboardInterrupt):
+        with gio.atomic_path(tmp_path / "out.csv") as tmp:
+            tmp.write_text("x")
+    assert list(tmp_path.iterdir()) == []

@@ -90,19 +90,26 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
     """
     target = Path(path)
     ensure_dir(target.parent)
+    tmp_path: Path | None = None
+    # Ctrl-C / SIGTERM are held while the temporary file is made, so that one arriving then is
+    # raised inside the try below, which removes the file (none is left behind).
+    blocked = _block_signals()
     try:
         tmp_path = _temporary_file(target.parent, f".{target.stem}.", f".tmp{target.suffix}")
-    except OSError as exc:
-        raise OutputError(f"cannot write {str(target)!r}: {exc}") from exc
-    try:
+        _unblock_signals(blocked)
+        blocked = None
         yield tmp_path
         os.replace(tmp_path, target)
     except OSError as exc:
-        tmp_path.unlink(missing_ok=True)
+        if tmp_path is not None:
+            tmp_path.unlink(missing_ok=True)
         raise OutputError(f"cannot write {str(target)!r}: {exc}") from exc
     except BaseException:
-        tmp_path.unlink(missing_ok=True)
+        if tmp_path is not None:
+            tmp_path.unlink(missing_ok=True)
         raise
+    finally:
+        _unblock_signals(blocked)
 
 
 def atomic_write(path: str | os.PathLike[str], writer: Callable[[IO[str]], object],
