@@ -236,19 +236,24 @@ def _wait_job(client: TestClient, jid: str) -> dict[str, Any]:
 
 
 def test_speculative_cad_job(client: TestClient) -> None:
-    """A CAD job started ahead of a click gives way to the next design's, is the job the
-    click then gets (one computation), and never starts while a job somebody asked for runs;
-    what the click gets is the whole CAD result, checks and verdict included."""
+    """A CAD job started ahead of a click is the job the click then gets (one computation);
+    no other speculation starts while a job runs; a click on another design cancels it; what
+    the click gets is the whole CAD result, checks and verdict included."""
     spec = {"X-Geneva-Speculative": "1"}
     a, b = {"clearance_mm": "0.17"}, {"clearance_mm": "0.18"}
     first = client.post("/api/jobs/cad", params=a, headers=spec)
     assert first.status_code == 200
-    second = client.post("/api/jobs/cad", params=b, headers=spec).json()
-    assert client.get(f"/api/jobs/{first.json()['id']}").json()["status"] == "cancelled"
-    click = client.post("/api/jobs/cad", params=b).json()
-    assert click["id"] == second["id"]  # the click finds the job under way
     declined = client.post("/api/jobs/cad", params={"clearance_mm": "0.19"}, headers=spec)
     assert declined.status_code == 202 and "declined" in declined.json()
+    again = client.post("/api/jobs/cad", params=a).json()
+    assert again["id"] == first.json()["id"]  # the click finds the job under way
+    assert _wait_job(client, again["id"])["status"] == "done"
+    second = client.post("/api/jobs/cad", params=b, headers=spec).json()
+    click = client.post("/api/jobs/dynamics", params=a).json()  # asked for: the CAD gives way
+    assert client.get(f"/api/jobs/{second['id']}").json()["status"] == "cancelled"
+    assert _wait_job(client, click["id"])["status"] == "done"
+    click = client.post("/api/jobs/cad", params=b).json()  # a new job for b now
+    assert click["id"] != second["id"]
     done = _wait_job(client, click["id"])
     assert done["status"] == "done", done
     result = done["result"]

@@ -7,8 +7,9 @@ progress (0..1 and a message) and the result, and cancels a job it no longer wan
 ``abandon_s`` is cancelled too (its page is gone). Results of the same task for the same
 design are reused, so a second click costs nothing. A job may be started speculatively
 (the page asks for the CAD of a design it has shown for a while, before anyone clicks): such a
-job starts only when no other job runs, gives way (is cancelled) as soon as another job or
-another speculative job starts, and becomes an ordinary job when it is asked for.
+job starts only when no other job runs (a stale one is left to finish rather than killed: a
+killed worker costs a restart), gives way (is cancelled) when a job somebody asked for
+starts, and becomes an ordinary job when it is asked for.
 """
 
 from __future__ import annotations
@@ -166,9 +167,9 @@ class JobRunner:
                work: Work, *, speculative: bool = False) -> Job | None:
         """Start ``work`` unless the same task for the same design ran or runs (then that
         job); ``reserve()`` takes the job's place in the worker pool, or raises
-        :class:`~genevakit.web.pool.PoolBusyError` (nothing started). A new job cancels the
-        speculative jobs that run for other designs or tasks; a speculative one starts only
-        when no other job runs (else None).
+        :class:`~genevakit.web.pool.PoolBusyError` (nothing started). A new job somebody
+        asked for cancels the speculative jobs that run for other designs or tasks; a
+        speculative one starts only when no other job runs (else None).
 
         Parameters
         ----------
@@ -203,13 +204,13 @@ class JobRunner:
                 old_job.speculative = old_job.speculative and speculative
                 return old_job
             running = [j for j in self._jobs.values() if j.status == "running"]
-            if speculative and any(not j.speculative for j in running):
-                return None  # a job somebody asked for runs: it keeps the worker
-            for j in running:  # ahead of a click that did not come: gives way
+            if speculative and running:
+                return None  # another job keeps the worker (a stale speculation finishes)
+            for j in running:  # ahead of a click that did not come: gives way to it
                 if j.speculative:
                     j.cancel_requested.set()
                     j.finish("cancelled", error="cancelled (started ahead of a click, "
-                                                "superseded)")
+                                                "another job was asked for)")
             reservation = reserve()
             job = Job(uuid.uuid4().hex[:12], task, key, speculative=speculative)
             self._jobs[job.id] = job

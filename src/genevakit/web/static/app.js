@@ -181,7 +181,9 @@
     S.speculated[q] = true;
     api("/api/jobs/cad?" + q, {method: "POST", headers: {"X-Geneva-Speculative": "1"}})
       .then(answer).then(function (res) {
-        if (res.ok && res.j.id) { follow(res.j.id, q); }  // else declined: another job runs
+        if (res.ok && res.j.id) { follow(res.j.id, q); return; }
+        delete S.speculated[q];  // declined, another job runs: ask again in a while
+        S.specTimer = setTimeout(function () { speculate(q); }, 4 * SPECULATE_MS);
       }, function () { return null; });
   }
 
