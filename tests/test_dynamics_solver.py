@@ -416,13 +416,13 @@ def test_a_channel_series_is_the_channel_at_each_time(runs):
 @given(st.lists(st.floats(-10.0, 10.0), min_size=4, max_size=4))
 def test_hermite_minima_are_the_cubics_smallest_values(v):
     # the rebound screen's closed-form minimum against a dense sample of the same cubic
-    from genevakit.dynamics.metrics import _hermite_minima
+    from genevakit.dynamics.metrics_pass import hermite_minimum
 
-    d0, d1, s0, s1 = (np.array([x]) for x in v)
+    d0, d1, s0, s1 = v
     x = np.linspace(0.0, 1.0, 20001)
     c2 = 3.0 * (d1 - d0) - 2.0 * s0 - s1
     c3 = 2.0 * (d0 - d1) + s0 + s1
     sampled = float((d0 + x * (s0 + x * (c2 + x * c3))).min())
-    got = float(_hermite_minima(d0, d1, s0, s1)[0])
+    got = hermite_minimum(d0, d1, s0, s1)
     scale = 1.0 + max(abs(a) for a in v)
     assert sampled - 1e-6 * scale <= got <= sampled + 1e-12 * scale

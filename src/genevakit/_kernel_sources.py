@@ -5,4 +5,4 @@ by the JIT's disk-cache locators; no numba import)."""
 KERNEL_MODULES = ("classic.py", "pin_path.py", "distance.py", "flank.py",
                   "dynamics/contact.py", "dynamics/friction.py", "dynamics/model.py",
                   "dynamics/nominal.py", "dynamics/solver.py", "dynamics/dense.py",
-                  "dynamics/series.py")
+                  "dynamics/series.py", "dynamics/metrics_pass.py")
