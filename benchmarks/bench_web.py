@@ -92,7 +92,8 @@ def stats(values: list[float]) -> str:
 
 def server_phases(repeats: int = 7) -> dict[str, float]:
     """Best time [s] of each phase of a new design's /api/evaluate answer (a new clearance
-    each call: nothing cached), and of the whole answer and its JSON."""
+    each call: nothing cached), and of the worker's whole answer (the valid ranges apart:
+    the server finds them while the worker computes) and its JSON."""
     base = Geneva.from_file(EXAMPLE)
     count = iter(range(1, 10**6))
 
@@ -106,6 +107,7 @@ def server_phases(repeats: int = 7) -> dict[str, float]:
         for _ in range(repeats + 1):
             g, key = fresh()
             kin = build.kinematics(g, animation=False)
+            kin["decimated"] = {n: decimate.figure(f) for n, f in kin["figures"].items()}
             t0 = time.perf_counter()
             fn(g, key, kin)
             best = min(best, time.perf_counter() - t0)
@@ -116,7 +118,7 @@ def server_phases(repeats: int = 7) -> dict[str, float]:
         for _ in range(repeats + 1):
             g, key = fresh()
             t0 = time.perf_counter()
-            tasks.answer(g, key)
+            tasks.answer(g, key, ranges=False)
             best = min(best, time.perf_counter() - t0)
         return best
 
@@ -136,11 +138,11 @@ def server_phases(repeats: int = 7) -> dict[str, float]:
         "figure decimation": phase(lambda g, k, kin: {n: decimate.figure(f)
                                                       for n, f in kin["figures"].items()}),
         "figure content keys": phase(lambda g, k, kin: {n: tasks.content_key(f)
-                                                        for n, f in kin["figures"].items()}),
+                                                        for n, f in kin["decimated"].items()}),
         "animation (wheel outline)": phase(lambda g, k, kin: tasks.animation(g, k)),
-        "valid ranges": phase(lambda g, k, kin: state.ranges(g)),
+        "valid ranges (the server's, meanwhile)": phase(lambda g, k, kin: state.ranges(g)),
         "JSON encoding": best_of(lambda: json.dumps(payload), repeats),
-        "the whole answer": whole(),
+        "the worker's whole answer": whole(),
         "json_kb": len(json.dumps(payload)) / 1e3,
     }
 
@@ -161,7 +163,7 @@ def cad_phases() -> dict[str, float]:
     out["drawing checks"] = time.perf_counter() - t0
     t0 = time.perf_counter()
     model_svgs(model, **g.drawing_sheet("combined"))
-    build.cad_data(g)
+    build.cad_data(g)  # the wheel, driver and checks cached: the rest of the job
     out["SVGs, mass, animation, verdict"] = time.perf_counter() - t0
     return out
 
