@@ -20,7 +20,8 @@ must be none). Variants of the same report (paper example, dynamics, sizing and 
 Each variant is loaded ``REPEATS`` times, interleaved (a disturbance of the shared machine hits
 all alike): best and median. Also the time to draw the three figures as SVG.
 
-Run: ``make bench`` or ``.venv/bin/python benchmarks/bench_report.py``.
+Run: ``make bench`` or ``.venv/bin/python benchmarks/bench_report.py``. Without Playwright (the
+test extras) it says so and returns :data:`SKIPPED`.
 """
 
 from __future__ import annotations
@@ -42,6 +43,7 @@ EXAMPLE = ROOT / "examples" / "paper_packinghouse.toml"
 BASIC = ROOT / "src" / "genevakit" / "web" / "static" / "plotly-basic.min.js"
 sys.path.insert(0, str(ROOT / "tests"))  # the browser helpers of the tests
 REPEATS = 5
+SKIPPED = 77  # benchmarks/run.py: not measured, an extra is missing
 
 #: In the page: resolves with the time [ms since navigation start] of the first frame at which
 #: the load event has fired and every .plot holds a drawn figure.
@@ -65,8 +67,10 @@ OPENED = """() => new Promise(resolve => {
 def plotly_on_load(interactive_html: str, bundle: str | None = None) -> str:
     """The interactive report as the report was before static figures: no static drawings
     (so every figure is drawn by Plotly at once) and plotly.js a script run at load."""
-    text = re.sub(r'<div class="plot-static">.*?</svg></div>(<button[^>]*>[^<]*</button>)?',
-                  "", interactive_html, flags=re.S)
+    text, n = re.subn(r'<div class="plot-static">.*?</svg>\s*</div>(<button[^>]*>[^<]*</button>)?',
+                      "", interactive_html, flags=re.S)
+    if n != interactive_html.count('<div class="plot-static">'):
+        raise RuntimeError("not every static drawing was removed")
     text = text.replace('<script type="text/plain" id="gk-plotly">', '<script id="gk-plotly">')
     if bundle is not None:
         start = text.index('<script id="gk-plotly">') + len('<script id="gk-plotly">')
@@ -82,7 +86,8 @@ def open_times(files: dict[str, Path], repeats: int) -> dict[str, list[float]]:
     stray: list[str] = []
     for _ in range(repeats):
         for name, path in files.items():
-            with browser_context(Path(tempfile.mkdtemp(prefix="gk-bench-report-"))) as ctx:
+            with tempfile.TemporaryDirectory(prefix="gk-bench-report-") as profile, \
+                    browser_context(Path(profile)) as ctx:
                 page = ctx.new_page()
                 page.on("request", lambda r: stray.append(r.url)
                         if not r.url.startswith(("file:", "data:")) else None)
@@ -99,7 +104,8 @@ def click_to_plotly(path: Path, repeats: int) -> list[float]:
 
     out = []
     for _ in range(repeats):
-        with browser_context(Path(tempfile.mkdtemp(prefix="gk-bench-report-"))) as ctx:
+        with tempfile.TemporaryDirectory(prefix="gk-bench-report-") as profile, \
+                browser_context(Path(profile)) as ctx:
             page = ctx.new_page()
             page.goto(path.as_uri())
             out.append(float(page.evaluate("""() => new Promise(resolve => {
@@ -112,13 +118,14 @@ def click_to_plotly(path: Path, repeats: int) -> list[float]:
     return out
 
 
-def main() -> None:
+def main() -> int:
+    """Print the opening times and sizes; :data:`SKIPPED` without Playwright."""
     try:
         import playwright  # noqa: F401
     except ModuleNotFoundError as exc:
         print(f"bench_report needs the test extras ({exc.name} is missing): "
               "pip install -e '.[test]' (or run `make test` once)")
-        return
+        return SKIPPED
     from genevakit.report.figure_svg import figure_svg
 
     g = Geneva.from_file(EXAMPLE)
@@ -126,7 +133,13 @@ def main() -> None:
     figs = [data.kin["figures"]["motion"], data.kin["figures"]["slot"],
             data.dynamics["figure"] if data.dynamics else None]
     t_svg = best_of(lambda: [figure_svg(f) for f in figs if f is not None], 3)
-    out = Path(tempfile.mkdtemp(prefix="gk-bench-report-"))
+    with tempfile.TemporaryDirectory(prefix="gk-bench-report-") as tmp:
+        _measure(g, Path(tmp), t_svg)
+    return 0
+
+
+def _measure(g: Geneva, out: Path, t_svg: float) -> None:
+    """Write the variants into ``out``, load them and print the table."""
     static = report_html(g)
     interactive = report_html(g, interactive=True)
     variants = {"static (default)": static, "interactive (--interactive)": interactive,
@@ -155,5 +168,6 @@ def main() -> None:
 
 if __name__ == "__main__":
     t0 = time.perf_counter()
-    main()
+    code = main()
     print(f"({time.perf_counter() - t0:.0f} s)")
+    sys.exit(code)
