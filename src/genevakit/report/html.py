@@ -159,6 +159,24 @@ def num(text: str) -> Cell:
     return Cell(text, "num")
 
 
+def limit(check: Mapping[str, Any], unit: bool = False) -> Cell:
+    """A check's limit as a cell kept on one line ("<= 1500 MPa").
+
+    Parameters
+    ----------
+    check : Mapping
+        The check (``limit``, ``relation``, ``unit``).
+    unit : bool, optional
+        Append the unit (default False).
+
+    Returns
+    -------
+    Cell
+        The cell (class "lim").
+    """
+    return Cell(check_limit(check, unit=unit), "lim")
+
+
 def result(passed: bool) -> Cell:
     """A PASS/FAIL badge cell.
 
@@ -304,7 +322,7 @@ def _checks_table(checks: Mapping[str, Any]) -> Table:
     rows, classes = [], []
     for n in names:
         ref = by_kind.get("combined", {}).get(n) or by_kind["classic"][n]
-        row: list[Any] = [n, ref["description"], ref["unit"], check_limit(ref)]
+        row: list[Any] = [n, ref["description"], ref["unit"], limit(ref)]
         ok = True
         for kind in ("classic", "combined"):
             c = by_kind.get(kind, {}).get(n)
@@ -320,7 +338,7 @@ def _checks_table(checks: Mapping[str, Any]) -> Table:
 
 
 def _cad_checks_table(report: Mapping[str, Any]) -> Table:
-    rows = [[c["name"], num(check_value(c)), c["unit"], check_limit(c), result(c["passed"])]
+    rows = [[c["name"], num(check_value(c)), c["unit"], limit(c), result(c["passed"])]
             for c in report["checks"]]
     return table(["check", "value", "unit", "limit", "result"], rows,
                  ["pass" if c["passed"] else "fail" for c in report["checks"]], "checks")
@@ -473,7 +491,7 @@ def summary(data: ReportData) -> dict[str, Any]:
         for c in sz["checks"]:
             if c["name"].split("_dynamic")[0] in SUMMARY_CHECKS:
                 strength.append([c["description"] or c["name"],
-                                 num(check_value(c, unit=True)), check_limit(c, unit=True),
+                                 num(check_value(c, unit=True)), limit(c, unit=True),
                                  num(fmt_number(c["margin"], c["unit"])), result(c["passed"])])
     elif sz:
         strength.append(["sizing", sz["error"], "", "", result(False)])
@@ -524,7 +542,7 @@ def sizing_section(sz: Mapping[str, Any]) -> dict[str, Any]:
             row += [num(fmt_number(v.get("kinetostatic"))), num(fmt_number(v.get("dynamic")))]
         rows.append(row)
     crow = [[c["name"], c["description"], num(check_value(c, unit=True)),
-             check_limit(c, unit=True), num(fmt_number(c["margin"], c["unit"])),
+             limit(c, unit=True), num(fmt_number(c["margin"], c["unit"])),
              num(fmt_number(None if c["used"] is None else 100 * c["used"], "%", digits=3)),
              result(c["passed"])] for c in sz["checks"]]
     return {"error": None, "passed": bool(sz["passed"]), "kind": sz["kind"],
