@@ -163,8 +163,10 @@ def cad_phases() -> dict[str, float]:
     out["drawing checks"] = time.perf_counter() - t0
     t0 = time.perf_counter()
     model_svgs(model, **g.drawing_sheet("combined"))
+    out["drawing sheets (SVG)"] = time.perf_counter() - t0
+    t0 = time.perf_counter()
     build.cad_data(g)  # the wheel, driver and checks cached: the rest of the job
-    out["SVGs, mass, animation, verdict"] = time.perf_counter() - t0
+    out["the rest of the job (sheets again, mass, ...)"] = time.perf_counter() - t0
     return out
 
 
