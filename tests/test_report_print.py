@@ -155,6 +155,18 @@ def test_print_layout_fits_the_a4_width(printed: tuple[Path, Path], tmp_path: Pa
         assert pg.locator(".plot-static svg").count() == 3
 
 
+@pytest.mark.parametrize("example", ["paper_standard.toml", "paper_optimal.toml"])
+def test_other_designs_fit_the_a4_width(example: str, tmp_path: Path) -> None:
+    # the optimal law has 16 coefficients: its table is split into rows that fit
+    from genevakit import Geneva
+    from genevakit.report import write_report
+
+    html = write_report(Geneva.from_file(EXAMPLE.parent / example), tmp_path / "r.html",
+                        dynamics=False, sizing=False)
+    with browser_context(tmp_path / "chromium", offline=True) as ctx:
+        assert too_wide(ctx, html) == []
+
+
 def test_the_checks_see_a_figure_cut_at_the_edge(tmp_path: Path) -> None:
     # a figure drawn as wide as the screen's report column (1130 px) in a box that hides
     # its overflow, as Plotly's container does: printed, its right part (here the legend's

@@ -40,6 +40,8 @@ PEAKS = [("omega2_max_rad_s", "largest speed ω2", "rad/s"),
          ("eps2_exit_rad_s2", "acceleration at exit", "rad/s²"),
          ("omega2_entry_rad_s", "speed at entry", "rad/s")]
 
+#: A law's coefficients per table row (8 columns of 6-digit numbers fit A4's 186 mm).
+COEFFICIENTS_PER_ROW = 8
 #: The summary's sizing figures: key of the sizing's figures, label.
 SUMMARY_SIZING = (("peak_crank_torque_N_m", "peak crank torque (kinetostatic)"),
                   ("peak_crank_torque_dynamic_N_m", "peak crank torque (dynamic)"),
@@ -372,9 +374,11 @@ def _laws(laws: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
             "shape": "polynomial" if coeffs else f"spline of {law.get('pieces')} pieces",
             "degree": law["degree"], "entry_order": law["entry_order"],
             "junction_order": law["junction_order"],
-            "coefficients": table([k for k, _ in coeffs],
-                                  [[num(fmt_number(v, digits=6)) for _, v in coeffs]])
-            if coeffs else None,
+            # rows of at most COEFFICIENTS_PER_ROW: a long law still fits the A4 width
+            "coefficients": [table([k for k, _ in part],
+                                   [[num(fmt_number(v, digits=6)) for _, v in part]])
+                             for part in (coeffs[i:i + COEFFICIENTS_PER_ROW]
+                                          for i in range(0, len(coeffs), COEFFICIENTS_PER_ROW))],
             "residuals": table(["condition", "order", "target", "value", "residual", "scaled"],
                                [_residual_row(r) for r in law["residuals"]]),
             "condition": fmt_number(cond, digits=3) if math.isfinite(cond) else None})
