@@ -54,6 +54,7 @@ from .geometry import (
 )
 from .parameters import ResolvedParameters, round_down_mm
 from .sampling import CurveFn, sample_curve
+from .topology import ARC, CURVE, LINE, pitch_chain_points, pitch_is_simple
 
 
 @dataclass(frozen=True)
@@ -375,14 +376,48 @@ class _Pitch:
                 self.rims[1]]
         return tuple(_merge_lines(_merge_arcs(list(chained(unit)))))
 
+    def chain_rows(self) -> tuple[NDArray[np.float64], NDArray[np.float64],
+                                  NDArray[np.float64]]:
+        """The chain of :attr:`unit` as :mod:`genevakit.cad.topology` takes it: the rows of
+        the +y half, the vertices of its polylines, the rows of the rim and locking arcs."""
+        return _rows(self.half), _curve(self.half), _rows(
+            (self.rims[0], self.lock_arc, self.rims[1]))
+
     def chain_points(self, tol: float) -> NDArray[np.float64]:
         """The vertices of :attr:`unit` (arcs at the chord tolerance ``tol``, polylines as
         sampled), without building it: the +y half's points mirrored and reversed, the half's,
-        the arcs'. (k, 2) [mm]"""
-        half = np.concatenate([(it.array if isinstance(it, Polyline) else it.points(tol))[:-1]
-                               for it in self.half] + [np.array([self.half[-1].end])])
-        arcs = [it.points(tol)[1:] for it in (self.rims[0], self.lock_arc, self.rims[1])]
-        return np.concatenate([half[:0:-1] * np.array([1.0, -1.0]), half, *arcs])
+        the arcs' (:func:`genevakit.cad.topology.pitch_chain_points`). (k, 2) [mm]"""
+        return pitch_chain_points(*self.chain_rows(), tol)
+
+    def is_simple(self, tol: float) -> bool:
+        """Whether :meth:`chain_points` at ``tol`` does not cross itself, in one compiled pass
+        (:func:`genevakit.cad.topology.pitch_is_simple`)."""
+        return bool(pitch_is_simple(*self.chain_rows(), tol))
+
+
+def _rows(items: tuple[Primitive, ...]) -> NDArray[np.float64]:
+    """A chain's primitives as :mod:`genevakit.cad.topology`'s rows (the polylines' vertices
+    in the order of :func:`_curve`)."""
+    rows = np.zeros((len(items), 6))
+    at = 0
+    for k, it in enumerate(items):
+        if isinstance(it, Arc):
+            rows[k] = (ARC, it.center[0], it.center[1], it.radius, it.start_angle, it.sweep)
+        elif isinstance(it, Line):
+            rows[k, :5] = (LINE, it.start[0], it.start[1], it.end[0], it.end[1])
+        else:
+            n = it.array.shape[0]
+            rows[k, :3] = (CURVE, at, at + n)
+            at += n
+    return rows
+
+
+def _curve(items: tuple[Primitive, ...]) -> NDArray[np.float64]:
+    """The vertices of a chain's polylines, one after the other, (m, 2) [mm]."""
+    arrays = [it.array for it in items if isinstance(it, Polyline)]
+    if not arrays:
+        return np.zeros((1, 2))
+    return arrays[0] if len(arrays) == 1 else np.ascontiguousarray(np.concatenate(arrays))
 
 
 def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters,
@@ -599,9 +634,9 @@ def wheel_integrals(design: GenevaDesign, program: MotionProgram,
     """
     pitch = _pitch(design, program, prm, 0.0)  # the flank at its Lobatto points
     tol = max(prm.chord_tolerance_mm, TOPOLOGY_ARC_TOLERANCE_MM)  # arcs, for the topology
-    if not LineString(pitch.chain_points(tol)).is_simple:  # the other pitches repeat it
+    if not pitch.is_simple(tol):  # the other pitches repeat it
         drawn = _pitch(design, program, prm)  # at the drawing's tolerance before giving up
-        if not LineString(drawn.chain_points(prm.chord_tolerance_mm)).is_simple:
+        if not drawn.is_simple(prm.chord_tolerance_mm):
             raise GeometryError("the wheel outline is not simple: one pitch of it crosses "
                                 "itself")
     # lines and arcs exactly, the -y half (mirrored and reversed: the same values) as the +y
