@@ -13,6 +13,11 @@ warm-up (numba compilation / cache load):
 3. the speed ratio at equal accuracy.
 
 Targets: <= 20 ms per index motion at 1 % accuracy, >= 10x faster than solve_ivp.
+
+Then where the time of one index motion with metrics goes (the peer benchmark's case:
+``examples/paper_standard.toml``, J = 1 kg m^2, ``mouth_corner = false``, tolerance 1e-4): a
+new ``Geneva``, its ``simulate("classic")`` (the integration alone from the run's own
+``wall_time_s``) and the Table 2 metrics, CPU time, best of interleaved rounds.
 Run: ``.venv/bin/python benchmarks/bench_dynamics.py``.
 """
 
@@ -63,6 +68,43 @@ def machine() -> str:
     except OSError:
         pass
     return f"{model}, {os.cpu_count()} logical CPUs, Python {platform.python_version()}"
+
+
+def phases(rounds: int = 200) -> dict[str, float]:
+    """CPU time [s] of each phase of one index motion with metrics (the module docstring's
+    case), best of ``rounds`` interleaved rounds; "simulate" includes the integration."""
+    import tomllib
+
+    from genevakit import Geneva
+    from genevakit.dynamics.metrics import compute_metrics
+
+    from timing import best_of_interleaved
+
+    with open(os.path.join(HERE, os.pardir, "examples", "paper_standard.toml"), "rb") as fh:
+        keys = tomllib.load(fh)
+    dyn = {"wheel_inertia_kg_m2": 1.0, "mouth_corner": False, "tolerance": 1e-4}
+    res = Geneva(**keys, dynamics=dyn).simulate("classic")
+    integration = [inf]
+
+    def simulate() -> None:
+        # a fresh Geneva's first run (its cache empty); the Geneva() itself is timed apart
+        g = Geneva(**keys, dynamics=dyn)
+        t0 = time.process_time()
+        r = g.simulate("classic")
+        times["simulate"].append(time.process_time() - t0)
+        integration[0] = min(integration[0], r.stats["wall_time_s"])
+
+    times: dict[str, list[float]] = {"simulate": []}
+    best = best_of_interleaved({
+        "Geneva()": lambda: Geneva(**keys, dynamics=dyn),
+        "simulate": simulate,
+        "metrics": lambda: compute_metrics(res, res.params.metric_window_deg,
+                                           res.params.settle_fraction),
+        "total": lambda: Geneva(**keys, dynamics=dyn).simulate("classic").metrics,
+    }, rounds, time.process_time)
+    best["simulate"] = min(times["simulate"])
+    best["integration (wall)"] = integration[0]
+    return best
 
 
 def main() -> int:
@@ -131,6 +173,10 @@ def main() -> int:
               f"{ratio:4.0f}x faster than solve_ivp; default tolerance "
               f"{params.tolerance:g}: {default[0] * 1e3:.2f} ms at {default[1] * 100:.2f} %  "
               f"{'ok' if passed else 'MISSED'}")
+    print("\none index motion with metrics (paper_standard, classic, J = 1 kg m^2, no mouth "
+          "corner, tolerance 1e-4), CPU time, best of 200 interleaved rounds:")
+    for name, sec in phases().items():
+        print(f"  {name:20s} {sec * 1e3:6.3f} ms")
     return 0 if ok else 1
 
 

@@ -27,7 +27,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from .._kernels import A1, A2, B, F, njit  # the AOT module or numba's JIT: see _kernels
+from .._kernels import A1, A2, B, F, I, njit  # the AOT module or numba's JIT: see _kernels
 from ..classic import _derivative as classic_derivative
 from ..design import GenevaDesign
 from ..errors import ParameterError
@@ -36,6 +36,23 @@ from ..pin_path import curved_point3, law_derivative, path_point3_sc
 #: Crank-angle samples of the nominal motion over the engagement (0.4 deg apart at the paper's
 #: alpha0 = 72 deg).
 NOMINAL_SAMPLES = 361
+
+
+@njit(cache=True, export=(F, I))
+def crank_grid(alpha0: float, n: int) -> np.ndarray:
+    """``n`` crank angles evenly spread from -alpha0 to alpha0, ends included: np.linspace's
+    values to the bit (i * step - alpha0, step = 2 alpha0 / (n - 1), the last one alpha0)
+    without np.linspace's Python overhead (about 10 us, half the compiled scan's own time at
+    NOMINAL_SAMPLES). [rad]"""
+    out = np.empty(n)
+    if n == 1:
+        out[0] = -alpha0
+        return out
+    step = (alpha0 - (-alpha0)) / (n - 1)
+    for i in range(n):
+        out[i] = i * step + -alpha0
+    out[n - 1] = alpha0
+    return out
 
 
 @njit(cache=True, export=(A1, F, F, F, F, F, B, A2, F, F, F, F, A1))
@@ -165,7 +182,7 @@ def nominal_motion(design: GenevaDesign, program: Any, total_inertia_kg_m2: floa
         If the program's law table does not hold its motion where its path is curved.
     """
     d = design
-    alpha = np.linspace(-d.alpha0, d.alpha0, n)
+    alpha = crank_grid(float(d.alpha0), int(n))
     path_y = np.empty(n)
     if bool(program.uses_table) != bool(program.curved):
         raise ParameterError("program", program, "a motion program whose law table holds the "

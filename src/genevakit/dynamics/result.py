@@ -195,7 +195,8 @@ class DynamicsResult:
             flank=d[:, m.D_FLANK],
             penetration=d[:, m.D_DELTA], penetration_rate=d[:, m.D_DDOT],
             normal_force=d[:, m.D_FN], friction_force=d[:, m.D_FT], slip=d[:, m.D_SLIP],
-            torque=d[:, m.D_TORQUE], contact_point=d[:, [m.D_QX, m.D_QY]].T.copy(),
+            # the contact point's two channels are adjacent (model.D_QY = D_QX + 1)
+            torque=d[:, m.D_TORQUE], contact_point=d[:, m.D_QX:m.D_QY + 1].T.copy(),
             potential_energy=d[:, m.D_U], work_drive=y[:, m.Y_WDRIVE],
             work_damping=y[:, m.Y_WDAMP], work_friction=y[:, m.Y_WFRIC],
             work_resisting=y[:, m.Y_WRES], beta_nominal=nominal.beta,
