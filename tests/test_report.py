@@ -214,3 +214,23 @@ def test_interactive_figures_offline(tmp_path: Path) -> None:
         assert not pg.locator("#fig-slot .plot-live").is_visible()
         assert [u for u in requests if not u.startswith(("file:", "data:"))] == []
         assert not errors, errors
+
+
+def test_report_progress_on_a_terminal_only(tmp_path: Path) -> None:
+    """``genevakit report`` shows the one progress bar on a terminal, ending at 100 %, and
+    prints nothing on stderr when piped."""
+    import os
+    import subprocess
+    import sys
+
+    from ttytools import last_line, run_with_tty_stderr
+
+    src = Path(__file__).parents[1] / "examples" / "paper_standard.toml"
+    args = ["report", str(src), "--no-cad", "--out"]
+    rc, out, tty = run_with_tty_stderr([*args, str(tmp_path / "a.html")])
+    assert rc == 0, out + tty
+    assert "report:" in tty and "100%" in last_line(tty), tty
+    piped = subprocess.run([sys.executable, "-m", "genevakit.cli", *args,
+                            str(tmp_path / "b.html")], capture_output=True, text=True,
+                           env={**os.environ, "MPLBACKEND": "Agg"})
+    assert piped.returncode == 0 and piped.stderr == "", piped.stderr

@@ -10,7 +10,6 @@ either way).
 from __future__ import annotations
 
 import argparse
-import sys
 import time
 
 
@@ -56,6 +55,7 @@ def run(args: argparse.Namespace) -> int:
 
     from ..geneva import Geneva
     from ..io import output_file_arg
+    from ..progress import Progress
     from ..report import write_report
     from ..report.pdf import find_chromium, write_pdf
 
@@ -66,19 +66,10 @@ def run(args: argparse.Namespace) -> int:
     chromium = find_chromium() if pdf is not None else None  # before any work
     g = Geneva.from_file(args.file)
     start = time.perf_counter()
-    last = [start]
-
-    tty = sys.stderr.isatty()  # in a pipe or a log an error stays the one line on stderr
-
-    def progress(fraction: float, message: str) -> None:
-        now = time.perf_counter()
-        if tty and now - last[0] >= 1.0:
-            last[0] = now
-            print(f"report: {100 * fraction:5.1f} % {message}", file=sys.stderr, flush=True)
-
-    path = write_report(g, args.out, source=str(args.file), dynamics=not args.no_dynamics,
-                        cad=not args.no_cad, sizing=not args.no_sizing, progress=progress,
-                        interactive=args.interactive)
+    with Progress("report") as bar:  # on a terminal only; its line ended if interrupted
+        path = write_report(g, args.out, source=str(args.file), dynamics=not args.no_dynamics,
+                            cad=not args.no_cad, sizing=not args.no_sizing, progress=bar,
+                            interactive=args.interactive)
     size = path.stat().st_size / 1e6
     print(f"wrote {path} ({size:.1f} MB, {time.perf_counter() - start:.1f} s)")
     if pdf is not None:
