@@ -71,9 +71,13 @@ def law_table(breaks: NDArray[np.float64], coeffs: NDArray[np.float64]) -> NDArr
     """
     b = np.asarray(breaks, dtype=float)
     c = np.atleast_2d(np.asarray(coeffs, dtype=float))
-    if b.ndim != 1 or b.size != c.shape[0] + 1 or not np.all(np.diff(b) > 0.0):
+    if b.ndim != 1 or b.size != c.shape[0] + 1 or not (np.diff(b) > 0.0).all():
         raise ValueError(f"breaks: expected {c.shape[0] + 1} ascending values, got {b!r}")
-    return np.ascontiguousarray(np.column_stack([b[:-1], b[1:], c]))
+    if c.ndim != 2:
+        raise ValueError(f"coeffs: expected a 1-D or 2-D array, got the shape {c.shape}")
+    table = np.empty((c.shape[0], c.shape[1] + 2))
+    table[:, 0], table[:, 1], table[:, 2:] = b[:-1], b[1:], c
+    return table
 
 
 #: The table of a slot without a curved section (classic or alpha_p = alpha0): never read.

@@ -87,11 +87,17 @@ def check_columns(kind: str) -> list[tuple[str, str, str]]:
     list of tuple of str
         One ``(name, value_column, margin_column)`` per check, in the checks' order.
     """
+    return list(_check_columns(kind))
+
+
+@cache
+def _check_columns(kind: str) -> tuple[tuple[str, str, str], ...]:
+    """:func:`check_columns` made once per kind (the checks' names and units are fixed)."""
     out = []
     for name in check_names(kind, compensated=True):
         unit = unit_suffix(CHECK_UNITS[name])
         out.append((name, f"{name}_{unit}", f"{name}_margin_{unit}"))
-    return out
+    return tuple(out)
 
 
 def missing(kind: str, parts: Sequence[str] = PARTS) -> Record:
@@ -158,7 +164,7 @@ def record(kind: str, peaks: MotionPeaks | None, checks: CheckReport | None,
         rec.update({f: float(getattr(peaks, f)) for f in peak_fields()})
     if checks is not None:
         have = {c.name: c for c in checks.checks}
-        for name, value, margin in check_columns(kind):
+        for name, value, margin in _check_columns(kind):
             c = have.get(name)
             rec[value] = math.nan if c is None else float(c.value)
             rec[margin] = math.nan if c is None else float(c.margin)

@@ -420,13 +420,27 @@ def _scaled_derivatives(d: NDArray[np.float64], length: float, x: NDArray[np.flo
     kernel, so that the residuals are an evaluation independent of it.
     """
     u = np.asarray(x / length, dtype=float)
-    j = np.arange(d.size)
+    falling, exponents = _falling_factorials(d.size, order)
+    table = u[..., None] ** np.arange(d.size)  # u^e, each power once for every k
     out = np.empty((order + 1, *u.shape))
     for k in range(order + 1):
-        falling = np.array([factorial(i) / factorial(i - k) if i >= k else 0.0 for i in j])
-        powers = u[..., None] ** np.maximum(j - k, 0)
-        out[k] = (powers * (d * falling)).sum(axis=-1) / length**k
+        powers = np.ascontiguousarray(table[..., exponents[k]])  # the sum order of before
+        out[k] = (powers * (d * falling[k])).sum(axis=-1) / length**k
     return out
+
+
+@functools.lru_cache(maxsize=32)
+def _falling_factorials(size: int, order: int) -> tuple[NDArray[np.float64],
+                                                        NDArray[np.int64]]:
+    """Row k: j!/(j-k)! for j >= k, else 0, and the exponents max(j - k, 0), j < size,
+    k = 0..order (read-only: the same for every design)."""
+    j = np.arange(size)
+    falling = np.array([[factorial(i) / factorial(i - k) if i >= k else 0.0 for i in j]
+                        for k in range(order + 1)])
+    exponents = np.array([np.maximum(j - k, 0) for k in range(order + 1)])
+    falling.setflags(write=False)
+    exponents.setflags(write=False)
+    return falling, exponents
 
 
 def designer_scales(design: GenevaDesign, n: int = 2001) -> NDArray[np.float64]:
@@ -445,8 +459,14 @@ def designer_scales(design: GenevaDesign, n: int = 2001) -> NDArray[np.float64]:
     ndarray, shape (5,)
         The scale of beta^(k), k = 0..4. [rad/rad^k]
     """
-    alpha = np.linspace(-design.alpha0, design.alpha0, n)
-    peaks = np.abs(classic.beta_derivatives(alpha, design.lam)).max(axis=1)
+    return _designer_scales(design.alpha0, design.lam, n).copy()
+
+
+@functools.lru_cache(maxsize=8)
+def _designer_scales(alpha0: float, lam: float, n: int) -> NDArray[np.float64]:
+    """:func:`designer_scales` by the values it depends on (a design's laws share it)."""
+    alpha = np.linspace(-alpha0, alpha0, n)
+    peaks = np.abs(classic.beta_derivatives(alpha, lam)).max(axis=1)
     return np.maximum(1.0, peaks)
 
 

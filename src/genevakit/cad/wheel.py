@@ -398,18 +398,18 @@ class _Pitch:
 def _rows(items: tuple[Primitive, ...]) -> NDArray[np.float64]:
     """A chain's primitives as :mod:`genevakit.cad.topology`'s rows (the polylines' vertices
     in the order of :func:`_curve`)."""
-    rows = np.zeros((len(items), 6))
+    rows = []
     at = 0
-    for k, it in enumerate(items):
+    for it in items:
         if isinstance(it, Arc):
-            rows[k] = (ARC, it.center[0], it.center[1], it.radius, it.start_angle, it.sweep)
+            rows.append((ARC, it.center[0], it.center[1], it.radius, it.start_angle, it.sweep))
         elif isinstance(it, Line):
-            rows[k, :5] = (LINE, it.start[0], it.start[1], it.end[0], it.end[1])
+            rows.append((LINE, it.start[0], it.start[1], it.end[0], it.end[1], 0.0))
         else:
             n = it.array.shape[0]
-            rows[k, :3] = (CURVE, at, at + n)
+            rows.append((CURVE, at, at + n, 0.0, 0.0, 0.0))
             at += n
-    return rows
+    return np.array(rows, dtype=float)
 
 
 def _curve(items: tuple[Primitive, ...]) -> NDArray[np.float64]:
