@@ -129,3 +129,26 @@ def test_laws_table(capsys: pytest.CaptureFixture[str]) -> None:
     text = capsys.readouterr().out
     for fragment in ("1.875", "6.283", "inf"):
         assert fragment in text
+
+
+def test_design_prints_the_peaks_in_degrees_like_its_files(tmp_path: Path,
+                                                           capsys: pytest.CaptureFixture[str]
+                                                           ) -> None:
+    """The printed peaks use the degree units of motion.csv and Table 2 (deg/s, deg/s²,
+    deg/s³): each equals summary.json's SI value x 180/pi to the 4 figures shown; no "-0" and
+    no "^" in the printed text."""
+    import math
+    import re
+
+    assert main(["design", PAPER, "--out", str(tmp_path), "--no-plots"]) == 0
+    text = capsys.readouterr().out
+    peaks = json.loads((tmp_path / "summary.json").read_text())["peaks"]
+    keys = {"omega2 max": "omega2_max_rad_s", "eps2 max": "eps2_max_rad_s2",
+            "jerk max": "jerk_max_rad_s3", "eps2 at entry": "eps2_entry_rad_s2"}
+    for label, key in keys.items():
+        m = re.search(rf"^  {label} \[(deg/s[²³]?)\]\s+(\S+)\s+(\S+)\s+\S+$", text, re.M)
+        assert m, label
+        for kind, shown in zip(("classic", "combined"), m.group(2, 3), strict=True):
+            assert float(shown) == pytest.approx(math.degrees(peaks[kind][key]), rel=6e-4,
+                                                 abs=1e-9), (label, kind)
+    assert " -0 " not in text and "^" not in text.split("peaks", 1)[1].split("checks", 1)[0]

@@ -48,6 +48,7 @@ from . import classic
 from .contour import SlotContours, entry_path_side, flank_path, slot_contours
 from .distance import points_to_polyline
 from .errors import ParameterError
+from .number_format import check_limit, check_tolerance, check_zero, fmt_number, unit_text
 from .program import CombinedProgram, MotionProgram
 from .synthesis import DESIGNER_TOLERANCE, RESIDUAL_TOLERANCE, designer_scales
 from .units import MM_PER_M
@@ -280,9 +281,11 @@ class CheckReport:
         width = max([22, *(len(c.name) for c in self.checks)])
         lines = [f"checks ({self.title or self.kind + ' slot'})"]
         for c in self.checks:
+            d = {"value": c.value, "limit": c.limit, "relation": c.relation}
+            zero = max(check_tolerance(c.limit) or 0.0, check_zero(c.limit))  # the limit says it
             lines.append(f"  {'PASS' if c.passed else 'FAIL'}  {c.name:<{width}} "
-                         f"{c.value:>12.5g} {c.unit:<9} (limit {c.relation} {c.limit:g})  "
-                         f"{c.description}")
+                         f"{fmt_number(c.value, zero=zero):>10} {unit_text(c.unit):<9} "
+                         f"(limit {check_limit(d)})  {c.description}")
             if c.details and not c.passed:
                 lines.append("        at " + ", ".join(f"{k} = {_brief(v)}"
                                                       for k, v in c.details.items()))
@@ -293,7 +296,7 @@ class CheckReport:
 
 
 def _brief(value: Any) -> str:
-    return f"{value:.4g}" if isinstance(value, float) else str(value)
+    return fmt_number(value) if isinstance(value, float) else str(value)
 
 
 def check(name: str, value: float, unit: str, limit: float, relation: str,

@@ -13,6 +13,8 @@ import numbers
 from collections.abc import Mapping
 from typing import Any
 
+from .number_format import fmt_number
+
 REPR_LIMIT = 300  #: the longest one-line repr of a result [characters]
 HTML_ROWS = 12  #: rows of a series shown by ``_repr_html_`` (first and last halves)
 
@@ -86,7 +88,7 @@ def html_table(rows: Mapping[str, object], caption: str) -> str:
     Parameters
     ----------
     rows : Mapping of str to object
-        The rows (numbers shown with 5 significant digits).
+        The rows (numbers with 5 significant digits, round-off shown as 0).
     caption : str
         The table's caption (escaped).
 
@@ -97,7 +99,7 @@ def html_table(rows: Mapping[str, object], caption: str) -> str:
     """
     def cell(v: object) -> str:
         if isinstance(v, numbers.Real) and not isinstance(v, bool):
-            return f"{float(v):.5g}"
+            return html.escape(fmt_number(float(v), digits=5))  # no "-0", no 1e-13 noise
         return html.escape(str(v))
 
     body = "".join(f"<tr><th style='text-align:left'>{html.escape(str(k))}</th>"

@@ -28,6 +28,8 @@ import re
 from collections.abc import Sequence
 from typing import Any
 
+from .number_format import unit_text
+
 #: Resolution the figures are saved at. [dots per inch]
 DPI = 120
 #: Body text: axis labels, tick labels. [pt]
@@ -67,8 +69,6 @@ MODEL_STYLES: dict[str, dict[str, float]] = {
     "kinetostatic": {"lighten": 0.55, "lw": 2.8, "ms": 4.5, "zorder": 2.0},
 }
 
-_SUPERSCRIPTS = {"^2": "²", "^3": "³", "^-1": "⁻¹", "^n": "ⁿ"}
-
 # unit suffixes of genevakit's key and column names, longest first
 _SUFFIXES: tuple[tuple[str, str], ...] = (
     ("_N_s_per_m", "N s/m"), ("_N_per_m_n", "N/m^n"), ("_N_m_s", "N m s/rad"),
@@ -93,26 +93,6 @@ _WORDS = {
 }
 
 _SYMBOL = re.compile(r"(?<![A-Za-z0-9])(eps_[a-d]|alpha_p)(?![A-Za-z0-9])")
-
-
-def unit_text(unit: str) -> str:
-    """A unit as the figures print it: powers as superscripts, micrometres as µm.
-
-    Parameters
-    ----------
-    unit : str
-        The unit as genevakit writes it in names and docstrings, e.g. ``"deg/s^2"``,
-        ``"kg m^2"``, ``"um"``; ``""`` or ``"-"`` for a pure number.
-
-    Returns
-    -------
-    str
-        ``"deg/s²"``, ``"kg m²"``, ``"µm"``; ``"-"`` for a pure number.
-    """
-    text = unit.strip() or "-"
-    for power, sup in _SUPERSCRIPTS.items():
-        text = text.replace(power, sup)
-    return re.sub(r"\bum\b", "µm", text)
 
 
 def axis_label(quantity: str, unit: str) -> str:

@@ -8,6 +8,7 @@ design's verdict (:meth:`genevakit.Geneva.summary` builds it).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -16,10 +17,20 @@ import numpy as np
 from .checks import CheckReport
 from .design import GenevaDesign
 from .design_file import SynthesisOptions
+from .number_format import fmt_number, unit_text
 from .peaks import MotionPeaks
 from .program import ClassicProgram, CombinedProgram
 from .synthesis import PolynomialLaw
 from .verdict import Verdict
+
+#: The peaks the design report prints: label, the MotionPeaks field [rad/s^k], the unit shown
+#: (the value converted to degrees, as the motion CSV and Table 2 give it).
+PEAK_ROWS = (("omega2 max", "omega2_max_rad_s", "deg/s"),
+             ("eps2 max", "eps2_max_rad_s2", "deg/s^2"),
+             ("jerk max", "jerk_max_rad_s3", "deg/s^3"),
+             ("eps2 at entry", "eps2_entry_rad_s2", "deg/s^2"),
+             ("eps2 at exit", "eps2_exit_rad_s2", "deg/s^2"),
+             ("omega2 at entry", "omega2_entry_rad_s", "deg/s"))
 
 
 @dataclass(frozen=True, repr=False)
@@ -98,7 +109,7 @@ class DesignSummary:
         }
 
     def format(self) -> str:
-        """The plain-text design report (mm, deg, rpm, s, and the peaks in SI).
+        """The plain-text design report (mm, deg, rpm, s; the peaks in deg/s, deg/s², deg/s³).
 
         Returns
         -------
@@ -131,18 +142,14 @@ class DesignSummary:
         lines.append(f"combined slot: the {self.law_name} law"
                      + (" (the optimised law below)" if self.law_name == "optimal" else ""))
         lines.append("")
-        lines.append(f"{'peaks':<26}{'classic':>14}{'combined':>14}{'ratio':>9}")
-        rows = [("omega2 max [rad/s]", "omega2_max_rad_s"),
-                ("eps2 max [rad/s^2]", "eps2_max_rad_s2"),
-                ("jerk max [rad/s^3]", "jerk_max_rad_s3"),
-                ("eps2 at entry [rad/s^2]", "eps2_entry_rad_s2"),
-                ("eps2 at exit [rad/s^2]", "eps2_exit_rad_s2"),
-                ("omega2 at entry [rad/s]", "omega2_entry_rad_s")]
-        for label, key in rows:
+        lines.append(f"{'peaks':<28}{'classic':>12}{'combined':>12}{'ratio':>9}")
+        for label, key, unit in PEAK_ROWS:
             c, m = getattr(self.peaks[0], key), getattr(self.peaks[1], key)
-            ratio = f"{'-':>9}" if c == 0 else (
-                f"{m / c:9.3f}" if abs(m / c) < 1e4 else f"{m / c:9.2e}")  # fits its column
-            lines.append(f"  {label:<24}{c:14.6g}{m:14.6g}{ratio}")
+            ratio = "-" if c == 0 else (
+                f"{m / c:.3f}" if abs(m / c) < 1e4 else f"{m / c:.2e}")  # fits its column
+            c, m = (math.degrees(v) for v in (c, m))  # rad/s^k -> deg/s^k
+            lines.append(f"  {label + ' [' + unit_text(unit) + ']':<26}{fmt_number(c):>12}"
+                         f"{fmt_number(m):>12}{ratio:>9}")
         lines.append("")
         lines.append(self.checks[1].format())
         lines.append(self.checks[0].format())

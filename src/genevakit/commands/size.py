@@ -164,8 +164,8 @@ def format_table(g: Any) -> str:
         name, value, limit, margin and the share of the limit used, in the unit of the
         concern's figures), then the notes and the overall PASS or FAIL of the checks.
     """
+    from ..number_format import fmt_number
     from ..report.build import sizing_data
-    from ..report.numbers import fmt_number
     from ..sizing.result import kind_figures
 
     sz = sizing_data(g)
@@ -210,7 +210,7 @@ def format_table(g: Any) -> str:
 
 def _check_line(c: dict[str, Any]) -> str:
     """One check as a table line, in the unit of its concern's figures."""
-    from ..report.numbers import check_value, fmt_number
+    from ..number_format import check_value, fmt_number
 
     name = c["name"]
     unit, own, factor = CHECK_UNITS.get(name.removesuffix("_dynamic"), (c["unit"], "", 1.0))

@@ -10,6 +10,7 @@ peak-acceleration objective, the LP certificate at the same jerk bound;
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -18,6 +19,7 @@ import numpy as np
 
 from ..checks import CheckReport
 from ..design import GenevaDesign
+from ..number_format import fmt_number, unit_text
 from ..program import CombinedProgram, MotionProgram
 from .bound import PeakAccelerationBound, classic_extremum, peak_acceleration_bound
 from .junction import (
@@ -230,17 +232,23 @@ def format_comparison(rep: OptimalReport) -> str:
     lines.append("")
     lines.append(f"{'side by side':<30}" + "".join(f"{c.label:>14}" for c in rep.columns)
                  + f"{'opt/classic':>13}")
-    rows = [("omega2 max [rad/s]", "omega2_max_rad_s"), ("eps2 max [rad/s^2]", "eps2_max_rad_s2"),
-            ("jerk max [rad/s^3]", "jerk_max_rad_s3"), ("eps2 rms [rad/s^2]", "eps2_rms_rad_s2"),
-            ("eps2 jump at entry [rad/s^2]", "eps2_entry_rad_s2"),
-            ("eps2 jump at exit [rad/s^2]", "eps2_exit_rad_s2"),
-            ("pressure angle [deg]", "pressure_angle_deg"),
-            ("junction angle [deg]", "junction_angle_deg")]
+    # (label, field, unit shown, factor from the field's unit): rates in degrees as Table 2
+    deg = math.degrees(1.0)
+    rows = [("omega2 max", "omega2_max_rad_s", "deg/s", deg),
+            ("eps2 max", "eps2_max_rad_s2", "deg/s^2", deg),
+            ("jerk max", "jerk_max_rad_s3", "deg/s^3", deg),
+            ("eps2 rms", "eps2_rms_rad_s2", "deg/s^2", deg),
+            ("eps2 jump at entry", "eps2_entry_rad_s2", "deg/s^2", deg),
+            ("eps2 jump at exit", "eps2_exit_rad_s2", "deg/s^2", deg),
+            ("pressure angle", "pressure_angle_deg", "deg", 1.0),
+            ("junction angle", "junction_angle_deg", "deg", 1.0)]
     dicts = [c.to_dict() for c in rep.columns]
-    for label, key in rows:
+    for label, key, unit, factor in rows:
         vals = [dd[key] for dd in dicts]
         ratio = f"{vals[2] / vals[0]:13.4f}" if vals[0] else f"{'-':>13}"
-        lines.append(f"  {label:<28}" + "".join(f"{v:14.6g}" for v in vals) + ratio)
+        lines.append(f"  {label + ' [' + unit_text(unit) + ']':<28}"
+                     + "".join(f"{fmt_number(None if v is None else v * factor, digits=5):>14}"
+                             for v in vals) + ratio)
     lines.append(f"  {'checks':<28}" + "".join(
         f"{'PASS' if c.checks_passed else 'FAIL':>14}" for c in rep.columns))
     lines.append(f"  objective {o.label} (classic = 1): septic {rep.septic_objective:.4f}, "

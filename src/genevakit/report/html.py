@@ -18,11 +18,11 @@ from collections.abc import Iterable, Mapping, Sequence
 from typing import Any, NamedTuple
 
 from ..extras import require
+from ..number_format import MISSING, check_limit, check_value, fmt_number
 from ..synthesis import RESIDUAL_TOLERANCE
 from . import assets
 from .build import ReportData, ReportSection
 from .figure_svg import figure_svg, supported
-from .numbers import MISSING, check_limit, check_value, fmt_number
 
 UNITS = (("_mm", "mm"), ("_deg", "deg"), ("_rpm", "rpm"), ("_s", "s"), ("_kg_m2", "kg m²"))
 
