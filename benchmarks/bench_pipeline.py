@@ -46,9 +46,10 @@ def main() -> None:
         "new": lambda: one("combined", keys), "comb": lambda: one("combined", given),
         "clas": lambda: one("classic", given), "clas_j": lambda: one("classic", keys),
         "j": lambda: Geneva(**keys).wheel_inertia("combined"),
+        "prog": lambda: Geneva(**keys).program("combined"),
         "study": lambda: one("combined", study)}, 300)
-    t_new, t_comb, t_clas, t_clas_j, t_j, t_study = (
-        best[k] for k in ("new", "comb", "clas", "clas_j", "j", "study"))
+    t_new, t_comb, t_clas, t_clas_j, t_j, t_prog, t_study = (
+        best[k] for k in ("new", "comb", "clas", "clas_j", "j", "prog", "study"))
     t_design = best_of(design_work, 15)
     print("pipeline benchmarks (paper example, b = 92 mm; best of 300 interleaved rounds)")
     print(f"  new design end to end, combined, default J  {t_new * 1e3:8.2f} ms "
@@ -60,7 +61,10 @@ def main() -> None:
     print(f"  classic, default J                          {t_clas_j * 1e3:8.2f} ms")
     print(f"  new design end to end at tolerance 1e-5     {t_study * 1e3:8.2f} ms "
           f"({1 / t_study:.0f} per second)")
-    print(f"  the wheel's J from its outline alone        {t_j * 1e3:8.2f} ms")
+    print(f"  Geneva() and the combined program           {t_prog * 1e3:8.2f} ms "
+          f"(synthesis included)")
+    print(f"  the wheel's J from its outline alone        {(t_j - t_prog) * 1e3:8.2f} ms "
+          f"(a new Geneva's J {t_j * 1e3:.2f} ms, less the line above)")
     print(f"  design command work (both slots)            {t_design * 1e3:8.2f} ms")
 
 

@@ -20,6 +20,7 @@ record (:func:`record_columns`), so chunks of records stack into one table.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import fields
 from typing import Any
@@ -69,6 +70,13 @@ def record_columns(kinds: Sequence[str], compute: Sequence[str]) -> dict[str, An
     dict
         Column name -> missing value (``"error"``, ``""``, False, NaN), in record order.
     """
+    return dict(_record_columns(tuple(kinds), tuple(compute)))
+
+
+@functools.lru_cache(maxsize=16)
+def _record_columns(kinds: tuple[str, ...], compute: tuple[str, ...]) -> dict[str, Any]:
+    """:func:`record_columns` made once per (kinds, compute); the caller copies it (its values
+    are immutable: text, flags, NaN)."""
     rec: dict[str, Any] = {"status": "error", "error": "", "passed": False}
     for k in kinds:
         rec[f"{k}_status"] = "error"
