@@ -55,7 +55,7 @@ def test_simulate_writes_csv_json_plots(tmp_path, capsys):
 def test_compare_prints_table2(tmp_path, capsys):
     assert main(["compare", PAPER, "--out", str(tmp_path)]) == 0
     out = capsys.readouterr().out
-    assert "Table 2 [deg/s^2]" in out
+    assert "Table 2 [deg/s²]" in out
     for row in ("eps_a (entry)", "eps_b (exit)", "eps_c (reversal)", "eps_d"):
         assert row in out
     data = json.loads((tmp_path / "paper_packinghouse_compare.json").read_text())
@@ -162,7 +162,7 @@ def test_simulate_states_the_inertia_once(tmp_path, capsys):
     f.write_text(Path(STANDARD).read_text() + "\n[dynamics]\nload_inertia_kg_m2 = 0.5\n")
     assert main(["simulate", str(f), "--out", str(tmp_path), "--no-plots"]) == 0
     out = capsys.readouterr().out
-    assert out.count("J = ") == 1 and out.count("0.5 kg m^2") == 1
+    assert out.count("J = ") == 1 and out.count("0.5 kg m²") == 1
     assert main(["simulate", STANDARD, "--out", str(tmp_path / "b"), "--no-plots"]) == 0
     out = capsys.readouterr().out
     assert out.count("J = ") == 1 and "load" not in out  # no load: no second inertia

@@ -97,9 +97,9 @@ def run(args: argparse.Namespace) -> int:
             print(f"  note: {note}")
     resolved = model.resolved
     mass = g.mass_properties(args.design)
-    print(f"wheel: mass {mass.mass_kg:.4g} kg, J {mass.polar_moment_kg_m2:.5g} kg m^2 "
+    print(f"wheel: mass {mass.mass_kg:.4g} kg, J {mass.polar_moment_kg_m2:.5g} kg m² "
           f"(thickness {resolved.thickness_mm:g} mm, density {resolved.density_kg_m3:g} "
-          f"kg/m^3)")
+          f"kg/m³)")
     print(f"wrote {len(out.written)} files to {out.target}: "
           f"{', '.join(p.name for p in out.written)}")
     print(verdict.format())

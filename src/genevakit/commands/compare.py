@@ -91,16 +91,16 @@ def format_table(results: dict[str, Any]) -> str:
             ("eps_b (exit)", c.eps_b_deg_s2, n.eps_b_deg_s2, "eps_b"),
             ("eps_c (reversal)", c.eps_c_deg_s2, n.eps_c_deg_s2, "eps_c"),
             ("eps_d (peak, smooth part)", c.eps_d_deg_s2, n.eps_d_deg_s2, "eps_d")]
-    lines = [f"{'Table 2 [deg/s^2]':27s} {'classic':>10s} {'combined':>10s} {'ratio':>7s}"
+    lines = [f"{'Table 2 [deg/s²]':27s} {'classic':>10s} {'combined':>10s} {'ratio':>7s}"
              f"   {'paper: classic':>14s} {'new':>6s}"]
     for label, a, b, key in rows:
         ratio = abs(b) / abs(a) if a and math.isfinite(a) and math.isfinite(b) else math.nan
         lines.append(f"{label:27s} {a:10.1f} {b:10.1f} {ratio:7.2f}   "
                      f"{PAPER_TABLE2['classic'][key]:14.0f} {PAPER_TABLE2['combined'][key]:6.0f}")
     extra = [("exit jump: eps2 as the pin passes the mouth", c.exit_jump_deg_s2, n.exit_jump_deg_s2,
-              "deg/s^2"),
+              "deg/s²"),
              ("nominal peak |eps2| (no clearance)", c.nominal_peak_accel_deg_s2,
-              n.nominal_peak_accel_deg_s2, "deg/s^2"),
+              n.nominal_peak_accel_deg_s2, "deg/s²"),
              ("peak contact force", c.peak_contact_force_N, n.peak_contact_force_N, "N"),
              ("entry impact speed", c.entry_impact_speed_m_s * 1e3,
               n.entry_impact_speed_m_s * 1e3, "mm/s"),
@@ -112,7 +112,7 @@ def format_table(results: dict[str, Any]) -> str:
               "mJ"),
              ("residual wheel speed", math.degrees(c.residual_speed_rad_s),
               math.degrees(n.residual_speed_rad_s), "deg/s"),
-             ("peak jerk", c.peak_jerk_deg_s3, n.peak_jerk_deg_s3, "deg/s^3")]
+             ("peak jerk", c.peak_jerk_deg_s3, n.peak_jerk_deg_s3, "deg/s³")]
     lines.append("")
     for label, a, b, unit in extra:
         lines.append(f"{label:44s} {a:12.4g} {b:12.4g}  {unit}")
@@ -166,7 +166,7 @@ def run(args: argparse.Namespace) -> int:
     setup = results["combined"].setup
     print(f"design {args.file}: e = {g.design.clearance_mm:g} mm, "
           f"n1 = {g.design.crank_speed_rpm:g} rpm, contact model {params.contact_model}")
-    print(f"wheel inertia J = {setup['wheel_inertia_kg_m2']:.5g} kg m^2, "
+    print(f"wheel inertia J = {setup['wheel_inertia_kg_m2']:.5g} kg m², "
           f"{setup['wheel_inertia_origin']}")
     print(format_table(results))
     if len(results) > 2:
@@ -217,12 +217,12 @@ def format_table3(results: dict[str, Any], third: str) -> str:
     rows = [("eps_a (entry)", "eps_a_deg_s2", 1.0), ("eps_b (exit)", "eps_b_deg_s2", 1.0),
             ("eps_c (reversal)", "eps_c_deg_s2", 1.0),
             ("eps_d (peak, smooth part)", "eps_d_deg_s2", 1.0),
-            ("exit jump [deg/s^2]", "exit_jump_deg_s2", 1.0),
-            ("nominal peak |eps2| [deg/s^2]", "nominal_peak_accel_deg_s2", 1.0),
+            ("exit jump [deg/s²]", "exit_jump_deg_s2", 1.0),
+            ("nominal peak |eps2| [deg/s²]", "nominal_peak_accel_deg_s2", 1.0),
             ("peak contact force [N]", "peak_contact_force_N", 1.0),
             ("entry impact speed [mm/s]", "entry_impact_speed_m_s", 1e3),
-            ("peak jerk [deg/s^3]", "peak_jerk_deg_s3", 1.0)]
-    lines = [f"{'Table 2 [deg/s^2]':30s} {'classic':>11s} {'combined':>11s} {third:>11s} "
+            ("peak jerk [deg/s³]", "peak_jerk_deg_s3", 1.0)]
+    lines = [f"{'Table 2 [deg/s²]':30s} {'classic':>11s} {'combined':>11s} {third:>11s} "
              f"{third[:3] + '/classic':>12s}"]
     for label, key, factor in rows:
         v = [factor * getattr(c, key) for c in cols]

@@ -227,7 +227,7 @@ def run(args: argparse.Namespace) -> int:
              else "")
           + f", e = {d.clearance_mm:g} mm, n1 = {d.crank_speed_rpm:g} rpm, contact model "
             f"{params.contact_model}"
-          + (f"; a load of {params.load_inertia_kg_m2:g} kg m^2 on the wheel's J below"
+          + (f"; a load of {params.load_inertia_kg_m2:g} kg m² on the wheel's J below"
              if params.load_inertia_kg_m2 else ""))  # the inertia once: the J line
     from ..dynamics.trust import missing_events
 

@@ -349,7 +349,7 @@ class DynamicsMetrics:
         """
         return [
             f"eps_a {self.eps_a_deg_s2:10.1f}  eps_b {self.eps_b_deg_s2:10.1f}  "
-            f"eps_c {self.eps_c_deg_s2:10.1f}  eps_d {self.eps_d_deg_s2:10.1f}  [deg/s^2]",
+            f"eps_c {self.eps_c_deg_s2:10.1f}  eps_d {self.eps_d_deg_s2:10.1f}  [deg/s²]",
             f"first contact {self.first_contact_deg:.2f} deg, flank switch "
             f"{self.flank_switch_deg:.2f} deg, last contact {self.last_contact_deg:.2f} deg; "
             f"settled at {self.entry_settled_deg:.1f} and {self.reversal_settled_deg:.1f} deg; "
