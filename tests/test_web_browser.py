@@ -284,10 +284,15 @@ def _audit_dxf_download(page: Any, tmp_path: Path) -> None:
 def test_hints_are_the_validation_s_ends(page: Any, server: str) -> None:
     """The slots' and the clearance's hints as the page shows them: the validation accepts
     each end and refuses one step beyond (the slots merge at 55 on the example, the
-    clearance may not pass r/2)."""
+    clearance may not pass r/2); an end found by bisection (the centre distance, bound by the
+    slots merging) is shown rounded inwards, to a value the validation accepts."""
     from genevakit.errors import DesignError
 
     _open(page, server + "/")
+    centre = page.locator("#ctl-center_distance_mm .hint").inner_text()
+    m = re.fullmatch(r"valid: \[([\d.]+), ([\d.]+)\] mm", centre)
+    assert m, centre
+    Geneva.from_file(EXAMPLE).replace(center_distance_mm=float(m.group(1)))  # accepted
     slots = page.locator("#ctl-slots .hint").inner_text()
     clearance = page.locator("#ctl-clearance_mm .hint").inner_text()
     m = re.fullmatch(r"valid: \[(\d+), (\d+)\]", slots)

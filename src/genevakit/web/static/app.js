@@ -242,11 +242,21 @@
     $("verdict-text").textContent = shown.headline;
   }
 
+  // A range's end in 5 significant digits, rounded inwards (a lower end up, an upper end
+  // down), so that the value shown is one the validation accepts.
+  function fmtEnd(v, up) {
+    if (typeof v !== "number" || v === 0 || Number.isInteger(v)) { return fmt(v); }
+    var q = Math.pow(10, Math.floor(Math.log10(Math.abs(v))) - 4), n = v / q;
+    n = up ? Math.ceil(n - 1e-9) : Math.floor(n + 1e-9);  // an exact end stays as it is
+    return String(Number((n * q).toPrecision(5)));
+  }
+
   function renderHints(ranges) {
     S.controls.forEach(function (c) {
       var r = ranges[c.key], h = c.div.querySelector(".hint");
       if (!r) { h.textContent = ""; return; }
-      var lo = r.min === null ? "−∞" : fmt(r.min, 5), hi = r.max === null ? "∞" : fmt(r.max, 5);
+      var lo = r.min === null ? "−∞" : fmtEnd(r.min, true);
+      var hi = r.max === null ? "∞" : fmtEnd(r.max, false);
       h.textContent = "valid: " + (r.min_inclusive ? "[" : "(") + lo + ", " + hi +
         (r.max_inclusive ? "]" : ")") + (c.unit ? " " + c.unit : "") +
         (c.optional ? "; empty: " + c.default_text : "");
