@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import asdict, dataclass
 from typing import Any
 
@@ -191,7 +191,8 @@ def order_limits() -> dict[str, tuple[int, int]]:
     out = {}
     for name in ("entry_order", "junction_order"):
         k = syn.key(name)
-        assert k.low is not None and k.high is not None  # both ends are described
+        if k.low is None or k.high is None:  # the reference describes both ends
+            raise LookupError(f"design_keys describes no range of synthesis.{name}")
         out[name] = (int(k.low.at({})[0]), int(k.high.at({})[0]))
     return out
 
@@ -240,9 +241,9 @@ def ranges(g: Geneva) -> dict[str, dict[str, Any]]:
             return False
         return True
 
-    def end(key: str, current: float, limit: tuple[float, bool] | None,
-            sign: int) -> tuple[float | None, bool]:
-        """The end of ``key``'s range on the ``sign`` side (-1 low, +1 high)."""
+    def end(key: str, current: float,
+            limit: tuple[float, bool] | None) -> tuple[float | None, bool]:
+        """The end of ``key``'s range towards ``limit`` (value, closed; None: unbounded)."""
         if limit is None:
             return None, False
         lim, closed = limit
@@ -271,8 +272,8 @@ def ranges(g: Geneva) -> dict[str, dict[str, Any]]:
             out[c.key] = _integer_range(c.key, d.slots, lows, highs, valid)
             continue
         current = float(table[c.key])
-        lo, lo_in = end(c.key, current, lows, -1)
-        hi, hi_in = end(c.key, current, highs, 1)
+        lo, lo_in = end(c.key, current, lows)
+        hi, hi_in = end(c.key, current, highs)
         out[c.key] = {"min": lo, "max": hi, "min_inclusive": lo_in, "max_inclusive": hi_in}
     for name, (lo_i, hi_i) in order_limits().items():
         out[f"synthesis.{name}"] = {"min": lo_i, "max": hi_i, "min_inclusive": True,
@@ -282,7 +283,7 @@ def ranges(g: Geneva) -> dict[str, dict[str, Any]]:
 
 def _integer_range(key: str, current: int, low: tuple[float, bool] | None,
                    high: tuple[float, bool] | None,
-                   valid: Any) -> dict[str, Any]:
+                   valid: Callable[[str, float], bool]) -> dict[str, Any]:
     """The integer values of ``key`` around ``current`` that the validation admits with the
     other inputs as given: each value tried from ``current`` down and up until the first
     refused one, within the described limits (the constraints of the slots, e.g. merging at
