@@ -413,11 +413,12 @@ def _rows(items: tuple[Primitive, ...]) -> NDArray[np.float64]:
 
 
 def _curve(items: tuple[Primitive, ...]) -> NDArray[np.float64]:
-    """The vertices of a chain's polylines, one after the other, (m, 2) [mm]."""
+    """The vertices of a chain's polylines, one after the other, (m, 2) [mm]: a new,
+    writeable array (the AOT kernels take no read-only one)."""
     arrays = [it.array for it in items if isinstance(it, Polyline)]
     if not arrays:
         return np.zeros((1, 2))
-    return arrays[0] if len(arrays) == 1 else np.ascontiguousarray(np.concatenate(arrays))
+    return np.concatenate(arrays) if len(arrays) > 1 else np.array(arrays[0])
 
 
 def _pitch(design: GenevaDesign, program: MotionProgram, prm: ResolvedParameters,
