@@ -266,6 +266,21 @@ def test_speculative_cad_job(client: TestClient) -> None:
     client.delete(f"/api/jobs/{other['id']}")
 
 
+def test_no_speculation_with_one_worker() -> None:
+    """With one worker (``--workers 1``) the page's answers keep it: nothing is built ahead
+    of a click, and the click itself still builds."""
+    from genevakit.web.pool import Budgets
+
+    app = create_app(str(EXAMPLE), budgets=Budgets(workers=1))
+    with local_client(app, raise_server_exceptions=False) as c:
+        r = c.post("/api/jobs/cad", params={"clearance_mm": "0.17"},
+                   headers={"X-Geneva-Speculative": "1"})
+        assert r.status_code == 202 and r.json() == {"declined": "one worker only"}
+        assert app.state.designer.pool.stats["started:cad"] == 0
+        click = c.post("/api/jobs/cad", params={"clearance_mm": "0.17"}).json()
+        assert _wait_job(c, click["id"])["status"] == "done"
+
+
 def test_server_timing_splits_the_answer(client: TestClient) -> None:
     """The Server-Timing header adds up to the server's time: a new design's time is the
     worker's (its computation inside), a cached one's nothing of the worker."""

@@ -492,13 +492,16 @@ def create_app(base_file: str | None = None, *, budgets: Budgets | None = None,
         """``POST /api/jobs/{dynamics,cad,report}?QUERY``: start a job; JSON of the job (its ID).
 
         With the header ``X-Geneva-Speculative: 1`` the job is started ahead of a click
-        (:mod:`.jobs`): only when no other job runs, else 202 with ``{"declined": reason}``.
+        (:mod:`.jobs`): only when no other job runs and a second worker stays free for the
+        page's answers, else 202 with ``{"declined": reason}``.
         """
         name = request.path_params["task"]
         if name not in TASKS:
             raise ParameterError("task", name, f"one of {', '.join(TASKS)}")
         entry, key, query = g.design(request)
         speculative = request.headers.get("x-geneva-speculative", "") == "1"
+        if speculative and g.pool.budgets.workers < 2:  # the one worker is the page's
+            return JSONResponse({"declined": "one worker only"}, status_code=202)
         job = g.jobs.submit(name, key, lambda: g.pool.reserve(BATCH),
                             g.job_work(name, entry, key, query), speculative=speculative)
         if job is None:
