@@ -280,7 +280,7 @@ def _flank_half(design: GenevaDesign, program: MotionProgram, prm: ResolvedParam
     # the flank from the junction (alpha = -alpha_p) out to the mouth (alpha = -alpha0)
     samples, err = _sample_flank(program, ap, a0, tol)
     p = samples.points
-    straight = bool(np.all(np.abs(p[:, 1] - w) <= 1e-9 * a))
+    straight = bool((np.abs(p[:, 1] - w) <= 1e-9 * a).all())
     junction = (float(p[0, 0]), w)
     items.append(Line((depth + rb, w), junction))
     rim = math.hypot(float(p[-1, 0]), float(p[-1, 1]))
