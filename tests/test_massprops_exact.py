@@ -11,6 +11,7 @@ J, so it agrees to 3 s / R of the largest circle (3e-7 at 1e-5 mm on 100 mm).
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -84,3 +85,34 @@ def test_disc_minus_rectangles(holes: list[tuple[float, ...]]) -> None:
     assert poly.is_valid and poly.area == pytest.approx(area, rel=1.5e-5 / radius)
     fine = polygon_mass_properties(poly, 1.0, 1.0)
     assert fine.polar_moment_kg_m2 * 1e15 == pytest.approx(polar, rel=3e-5 / radius)
+
+
+@pytest.mark.parametrize("kind", ["classic", "combined"])
+def test_the_wheels_j_against_shapely_polygons_of_its_outline(kind: str) -> None:
+    # the J the dynamics uses (one pitch, exact primitives, the flank by quadrature) against
+    # shapely's polygon of the whole drawn wheel at ever finer chords: each chord of sagitta
+    # s moves (2/3) s times its length of area (the concave locking arcs' and the bore's add
+    # material, the rim's remove it), a relative ~2e-5 of J at s = 1e-3 mm here; the
+    # difference shrinks in proportion to s (within 0.05 s / mm), and shapely's own area
+    # agrees likewise
+    import dataclasses
+
+    from genevakit import Geneva
+    from genevakit.cad.wheel import build_wheel, wheel_integrals
+
+    g = Geneva.from_file(Path(__file__).resolve().parents[1] / "examples"
+                         / "paper_packinghouse.toml")
+    prog = g.program(kind)
+    prm = g.cad_parameters.resolve(prog.design)
+    area, polar = wheel_integrals(prog.design, prog, prm)
+    errors = []
+    for tol in (1e-2, 1e-3, 1e-4):
+        part = build_wheel(prog.design, prog, dataclasses.replace(prm, chord_tolerance_mm=tol)).part
+        poly = part.polygon()
+        assert poly.is_valid
+        fine = polygon_mass_properties(poly, 1.0, 1.0)
+        error = abs(fine.polar_moment_kg_m2 * 1e15 / polar - 1.0)
+        assert error < 0.05 * tol
+        assert poly.area == pytest.approx(area, rel=0.05 * tol)
+        errors.append(error)
+    assert errors[2] < errors[1] / 5.0 < errors[0] / 25.0
