@@ -77,22 +77,33 @@ def test_written_files_get_the_usual_mode(tmp_path: Path) -> None:
 
 
 def test_a_signal_while_the_temporary_file_is_made_leaves_nothing(tmp_path, monkeypatch):
-    """Ctrl-C (or SIGTERM, which the CLI turns into the same) arriving just as the temporary
-    file has been created is raised where the file is removed again: nothing is left."""
-    import os
-    import signal
-
+    """Ctrl-C (or SIGTERM, which the CLI turns into the same KeyboardInterrupt) arriving at the
+    worst moment, just as the temporary file has been made and before anything holds its
+    name, is caught where the file is removed again: nothing is left."""
     from genevakit import io as gio
 
-    made = gio._temporary_file
+    made = gio._create_empty
 
-    def make_then_interrupt(*args):
-        p = made(*args)
-        os.kill(os.getpid(), signal.SIGINT)  # delivered at once unless it is held
-        return p
+    def make_then_interrupt(path):
+        made(path)
+        raise KeyboardInterrupt  # what Python raises when the signal lands here
 
-    monkeypatch.setattr(gio, "_temporary_file", make_then_interrupt)
+    monkeypatch.setattr(gio, "_create_empty", make_then_interrupt)
     with pytest.raises(KeyboardInterrupt):
         with gio.atomic_path(tmp_path / "out.csv") as tmp:
             tmp.write_text("x")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_temporary_name_taken_by_somebody_else_is_left_alone(tmp_path, monkeypatch):
+    """A name that already exists is skipped, never removed, and the next is used."""
+    from genevakit import io as gio
+
+    taken = tmp_path / ".out.taken.tmp.csv"
+    taken.write_text("theirs")
+    names = iter([taken, tmp_path / ".out.mine.tmp.csv"])
+    monkeypatch.setattr(gio, "_temporary_names", lambda *a: names)
+    with gio.atomic_path(tmp_path / "out.csv") as tmp:
+        tmp.write_text("mine")
+    assert taken.read_text() == "theirs" and (tmp_path / "out.csv").read_text() == "mine"
+    assert sorted(p.name for p in tmp_path.iterdir()) == [".out.taken.tmp.csv", "out.csv"]

@@ -226,7 +226,7 @@ def test_report_progress_on_a_terminal_only(tmp_path: Path) -> None:
     from ttytools import last_line, run_with_tty_stderr
 
     src = Path(__file__).parents[1] / "examples" / "paper_standard.toml"
-    args = ["report", str(src), "--no-cad", "--out"]
+    args = ["report", str(src), "--out"]  # with the drawings: longer than the bar's delay
     rc, out, tty = run_with_tty_stderr([*args, str(tmp_path / "a.html")])
     assert rc == 0, out + tty
     assert "report:" in tty and "100%" in last_line(tty), tty

@@ -259,7 +259,7 @@ def _one_line_of(err: str) -> str:
 def test_progress_goes_only_to_a_terminal() -> None:
     import io
 
-    from genevakit.commands.progress import Progress
+    from genevakit.progress import Progress
 
     class Tty(io.StringIO):
         def isatty(self) -> bool:

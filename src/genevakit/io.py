@@ -51,18 +51,18 @@ def ensure_dir(path: str | os.PathLike[str]) -> Path:
     return p
 
 
-def _temporary_file(directory: Path, prefix: str, suffix: str) -> Path:
-    """A new empty file in ``directory`` with a name of its own, created with mode 0666 less
-    the process's umask (as any file the user makes; mkstemp's 0600 would need a chmod and
-    that the umask be read, which sets it process-wide for a moment)."""
+def _temporary_names(directory: Path, prefix: str, suffix: str) -> Iterator[Path]:
+    """Names for a temporary file in ``directory``: random, 100 of them at most."""
     for _ in range(100):
-        tmp = directory / f"{prefix}{secrets.token_hex(6)}{suffix}"
-        try:
-            os.close(os.open(tmp, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o666))
-        except FileExistsError:
-            continue
-        return tmp
+        yield directory / f"{prefix}{secrets.token_hex(6)}{suffix}"
     raise FileExistsError(f"no free temporary name in {str(directory)!r}")
+
+
+def _create_empty(path: Path) -> None:
+    """Create ``path`` empty with mode 0666 less the process's umask, as any file the user
+    makes (mkstemp's 0600 would need a chmod and that the umask be read, which sets it
+    process-wide for a moment); FileExistsError if it exists."""
+    os.close(os.open(path, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o666))
 
 
 @contextlib.contextmanager
@@ -91,13 +91,19 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
     target = Path(path)
     ensure_dir(target.parent)
     tmp_path: Path | None = None
-    # Ctrl-C / SIGTERM are held while the temporary file is made, so that one arriving then is
-    # raised inside the try below, which removes the file (none is left behind).
-    blocked = _block_signals()
     try:
-        tmp_path = _temporary_file(target.parent, f".{target.stem}.", f".tmp{target.suffix}")
-        _unblock_signals(blocked)
-        blocked = None
+        for candidate in _temporary_names(target.parent, f".{target.stem}.",
+                                          f".tmp{target.suffix}"):
+            # named before it exists: an interrupt (Ctrl-C, SIGTERM) from here on, even one
+            # arriving as the file has just been made, is caught below and removes it
+            tmp_path = candidate
+            try:
+                _create_empty(candidate)
+            except FileExistsError:
+                tmp_path = None  # somebody else's: never removed
+                continue
+            break
+        assert tmp_path is not None  # the names end in FileExistsError otherwise
         yield tmp_path
         os.replace(tmp_path, target)
     except OSError as exc:
@@ -108,8 +114,6 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
         if tmp_path is not None:
             tmp_path.unlink(missing_ok=True)
         raise
-    finally:
-        _unblock_signals(blocked)
 
 
 def atomic_write(path: str | os.PathLike[str], writer: Callable[[IO[str]], object],
