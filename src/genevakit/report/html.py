@@ -2,11 +2,12 @@
 
 The markup is Jinja2 templates (``genevakit/report/templates``, autoescaped); this module
 turns the report's data into what they show: tables of :class:`Cell` rows with every number
-through :mod:`.numbers`, and figures as static SVG (:mod:`.figure_svg`). Styles, scripts and
-drawings are inlined: the file opens offline, can be mailed and prints to A4 (``report.css``'s
-print rules; ``genevakit report --pdf``). With ``interactive=True`` plotly.js is inlined too
-(as text, compiled only when a figure's button asks for zoom and hover); a figure the static
-renderer cannot draw (an extra section's) is drawn by Plotly at once.
+through :mod:`genevakit.number_format`, and figures as static SVG (:mod:`.figure_svg`).
+Styles, scripts and drawings are inlined: the file opens offline, can be mailed and prints
+to A4 (``report.css``'s print rules; ``genevakit report --pdf``). With ``interactive=True``
+plotly.js is inlined too (as text, compiled only when a figure's button asks for zoom and
+hover); a figure the static renderer cannot draw (an extra section's) is drawn by Plotly at
+once.
 """
 
 from __future__ import annotations
@@ -124,9 +125,9 @@ class Figure(NamedTuple):
 
 
 def cell(v: Any) -> Cell:
-    """A cell for any value: a number or None formatted (:func:`~.numbers.fmt_number`, 4
-    significant figures) and right-aligned, a bool as yes/no, a :class:`Cell` as it is,
-    anything else as its text.
+    """A cell for any value: a number or None formatted
+    (:func:`~genevakit.number_format.fmt_number`, 4 significant figures) and right-aligned, a
+    bool as yes/no, a :class:`Cell` as it is, anything else as its text.
 
     Parameters
     ----------
