@@ -1,4 +1,4 @@
-"""The outline's compiled topology guard (genevakit.cad.topology) against shapely.
+"""The outline's compiled topology guard (genevakit.topology) against shapely.
 
 - ``polyline_is_simple`` gives shapely's (GEOS's) ``LineString.is_simple`` verdict on random
   polylines of both kinds (simple and crossing), on closed ones and on the special cases a
@@ -20,8 +20,8 @@ from shapely.geometry import LineString
 
 from genevakit import Geneva
 from genevakit.cad.geometry import Polyline
-from genevakit.cad.topology import polyline_is_simple
 from genevakit.cad.wheel import _pitch
+from genevakit.topology import polyline_is_simple
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "paper_packinghouse.toml"
 

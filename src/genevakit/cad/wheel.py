@@ -37,6 +37,7 @@ from ..design import GenevaDesign
 from ..errors import ParameterError
 from ..pin_path import nearest_flank_distance
 from ..program import MotionProgram
+from ..topology import ARC, CURVE, LINE, pitch_chain_points, pitch_is_simple
 from ..units import MM_PER_M
 from .geometry import (
     Arc,
@@ -54,7 +55,6 @@ from .geometry import (
 )
 from .parameters import ResolvedParameters, round_down_mm
 from .sampling import CurveFn, sample_curve
-from .topology import ARC, CURVE, LINE, pitch_chain_points, pitch_is_simple
 
 
 @dataclass(frozen=True)
@@ -378,7 +378,7 @@ class _Pitch:
 
     def chain_rows(self) -> tuple[NDArray[np.float64], NDArray[np.float64],
                                   NDArray[np.float64]]:
-        """The chain of :attr:`unit` as :mod:`genevakit.cad.topology` takes it: the rows of
+        """The chain of :attr:`unit` as :mod:`genevakit.topology` takes it: the rows of
         the +y half, the vertices of its polylines, the rows of the rim and locking arcs."""
         return _rows(self.half), _curve(self.half), _rows(
             (self.rims[0], self.lock_arc, self.rims[1]))
@@ -386,17 +386,17 @@ class _Pitch:
     def chain_points(self, tol: float) -> NDArray[np.float64]:
         """The vertices of :attr:`unit` (arcs at the chord tolerance ``tol``, polylines as
         sampled), without building it: the +y half's points mirrored and reversed, the half's,
-        the arcs' (:func:`genevakit.cad.topology.pitch_chain_points`). (k, 2) [mm]"""
+        the arcs' (:func:`genevakit.topology.pitch_chain_points`). (k, 2) [mm]"""
         return pitch_chain_points(*self.chain_rows(), tol)
 
     def is_simple(self, tol: float) -> bool:
         """Whether :meth:`chain_points` at ``tol`` does not cross itself, in one compiled pass
-        (:func:`genevakit.cad.topology.pitch_is_simple`)."""
+        (:func:`genevakit.topology.pitch_is_simple`)."""
         return bool(pitch_is_simple(*self.chain_rows(), tol))
 
 
 def _rows(items: tuple[Primitive, ...]) -> NDArray[np.float64]:
-    """A chain's primitives as :mod:`genevakit.cad.topology`'s rows (the polylines' vertices
+    """A chain's primitives as :mod:`genevakit.topology`'s rows (the polylines' vertices
     in the order of :func:`_curve`)."""
     rows = []
     at = 0
