@@ -35,7 +35,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from .._kernels import A2, F, njit  # the AOT module or numba's JIT: see _kernels
+from ._kernels import A2, F, njit  # the AOT module or numba's JIT: see _kernels
 
 #: Row codes of a chain's primitives.
 LINE, ARC, CURVE = 0.0, 1.0, 2.0
