@@ -268,7 +268,7 @@ class MotionProgram:
         st = self.sample(n)
         fig = ps.new_figure(8.0, 4.2)
         ax = fig.subplots()
-        colour = ps.law_colour("classic" if self.kind == "classic" else (law or self.kind))
+        colour = ps.law_colour(ps.slot_law(self.kind, law))
         ax.plot(np.degrees(st.alpha), np.degrees(st.eps2), color=colour, lw=1.4,
                 label=self.kind)
         if self.curved:

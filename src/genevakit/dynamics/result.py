@@ -255,7 +255,7 @@ class DynamicsResult:
         fig = ps.new_figure(8.0, 4.2)
         ax = fig.subplots()
         alpha_deg = np.degrees(self.alpha)
-        colour = ps.law_colour("classic" if self.kind == "classic" else (law or self.kind))
+        colour = ps.law_colour(ps.slot_law(self.kind, law))
         ax.plot(alpha_deg, np.degrees(self.eps2),
                 label=f"{self.kind}, e = {self.design.clearance_mm:g} mm",
                 **ps.model_style(colour, "dynamic"))
